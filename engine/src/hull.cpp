@@ -18,6 +18,22 @@ double wigley_eta(const WigleyParameters& p, double xi, double zeta) {
   return main + bilge;
 }
 
+WigleyParameters journee_wigley(int model, double length) {
+  if (model < 0 || model > 4) {
+    throw InputError({}, "hull.variant", std::to_string(model), "unknown Wigley model", "0 (parabolic), 1 to 4");
+  }
+  const double scale = length / 3.0;
+  WigleyParameters p;
+  p.length = length;
+  p.breadth = (model == 2 || model == 4 ? 0.6 : 0.3) * scale;
+  p.draft = 0.1875 * scale;
+  p.depth = 1.6 * p.draft;
+  p.a1 = model == 0 ? 0.0 : 0.2;
+  p.a2 = 0.0;
+  p.alpha = model == 1 || model == 2 ? 1.0 : 0.0;
+  return p;
+}
+
 Hull wigley_hull(const WigleyParameters& p, int stations, int points) {
   Hull hull;
   hull.description =

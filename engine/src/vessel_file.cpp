@@ -30,9 +30,13 @@ VesselKey key(std::string table, std::string name, std::string unit, std::string
 }
 
 const std::vector<std::string>& string_keys(const std::string& table) {
-  static const std::map<std::string, std::vector<std::string>> keys{
-      {"hull", {"type", "file"}}, {"mass", {"weights"}}, {"loading", {}},  {"roll_damping", {}},
-      {"loads", {"cuts"}},        {"environment", {}},   {"operation", {}}};
+  static const std::map<std::string, std::vector<std::string>> keys{{"hull", {"type", "file", "variant"}},
+                                                                    {"mass", {"weights"}},
+                                                                    {"loading", {}},
+                                                                    {"roll_damping", {}},
+                                                                    {"loads", {"cuts"}},
+                                                                    {"environment", {}},
+                                                                    {"operation", {}}};
   return keys.at(table);
 }
 
@@ -103,6 +107,32 @@ std::string string_value(const toml::table& root, const std::string& table, cons
   return *text;
 }
 
+/// `hull.variant`: one of Journée's four Wigley models (or the classic parabolic hull) instead of the shape keys.
+void read_wigley_variant(const toml::table& root, const std::map<std::string, double>& values, VesselSpec& spec) {
+  const auto node = root["hull"]["variant"];
+  if (!node) return;
+  const std::string allowed = "parabolic, I, II, III, IV";
+  const auto where = where_of(spec.file, node.node()->source());
+  const std::string variant = string_value(root, "hull", "variant", spec.file, allowed);
+  if (spec.hull_source != HullSource::wigley) {
+    throw InputError(where, "hull.variant", "\"" + variant + "\"", "only for type = \"wigley\"", "omit it");
+  }
+  const std::vector<std::string> names{"parabolic", "I", "II", "III", "IV"};
+  const auto it = std::find(names.begin(), names.end(), variant);
+  if (it == names.end())
+    throw InputError(where, "hull.variant", "\"" + variant + "\"", "unknown Wigley variant", allowed);
+  for (const char* shape : {"breadth", "draft", "a1", "a2", "alpha"}) {
+    if (!get(values, std::string("hull.") + shape)) continue;
+    const auto key_node = root["hull"][shape];
+    throw InputError(where_of(spec.file, key_node.node()->source()), std::string("hull.") + shape,
+                     value_text(*key_node.node()), "conflicts with hull.variant = \"" + variant + "\"",
+                     "omit it (the variant fixes the shape; hull.length scales it)");
+  }
+  const double depth = spec.wigley.depth;
+  spec.wigley = journee_wigley(static_cast<int>(it - names.begin()), get(values, "hull.length").value_or(3.0));
+  if (get(values, "hull.depth")) spec.wigley.depth = depth;
+}
+
 void read_hull(const toml::table& root, const std::map<std::string, double>& values, VesselSpec& spec) {
   const std::string type = string_value(root, "hull", "type", spec.file, "wigley, offsets, gdf, lewis");
   const auto type_node = root["hull"]["type"];
@@ -126,6 +156,7 @@ void read_hull(const toml::table& root, const std::map<std::string, double>& val
         std::pair{"depth", &w.depth}, std::pair{"a1", &w.a1}, std::pair{"a2", &w.a2}, std::pair{"alpha", &w.alpha}}) {
     *field = get_or_default(values, "hull", name);
   }
+  read_wigley_variant(root, values, spec);
   auto& l = spec.lewis;
   l.length = w.length, l.breadth = w.breadth, l.draft = w.draft, l.depth = w.depth;
   for (auto [name, field] :

@@ -55,6 +55,27 @@ TEST(Hydrostatics, WigleyOneMatchesJourneeTable) {
   EXPECT_NEAR(h.cm, 0.909, 5e-4);
 }
 
+TEST(Hydrostatics, JourneeWigleyVariantsMatchTheReportedDisplacements) {
+  // Journée (1992), TU Delft report 909, Table 1: displacement volumes 0.0946, 0.1892, 0.0780, 0.1560 m³ of
+  // Wigley I–IV (L = 3 m, T = 0.1875 m; B = 0.3 m for I and III, 0.6 m for II and IV), given to 3–4 digits.
+  const double volume[] = {0.0946, 0.1892, 0.0780, 0.1560};
+  for (int model = 1; model <= 4; ++model) {
+    const auto p = journee_wigley(model);
+    const auto h = compute_hydrostatics(wigley_hull(p, 401, 401), p.draft);
+    EXPECT_NEAR(h.volume, volume[model - 1], 6e-4 * volume[model - 1]) << "Wigley " << model;
+    const auto exact = wigley_closed_form(p);
+    EXPECT_NEAR(h.cb, exact.cb, 1e-5) << "Wigley " << model;
+    EXPECT_NEAR(h.cm, exact.cm, 1e-5) << "Wigley " << model;
+    // Geometric scaling: the coefficients do not depend on the length.
+    const auto ship = compute_hydrostatics(wigley_hull(journee_wigley(model, 100.0), 401, 401), 6.25);
+    EXPECT_NEAR(ship.cb, h.cb, 1e-12);
+    EXPECT_NEAR(ship.volume, h.volume * std::pow(100.0 / 3.0, 3), 1e-9 * ship.volume);
+  }
+  // Model 0: the classic parabolic hull, CB = 4/9 (the closed form above with a1 = a2 = α = 0).
+  const auto parabolic = journee_wigley(0);
+  EXPECT_NEAR(compute_hydrostatics(wigley_hull(parabolic, 2001, 2001), parabolic.draft).cb, 4.0 / 9.0, 1e-6);
+}
+
 Hull box_barge(double length, double breadth, double depth, double draft) {
   Hull hull;
   hull.length = length;

@@ -31,7 +31,24 @@ TEST(VesselInput, UnknownKey) {
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_EQ(result.err, "seaway: error: " + path +
                             ":4: hull.lenght = 3: unknown key; allowed: length, breadth, draft, depth, a1, a2, alpha, "
-                            "cb, cm, cwp, lcb, stations, points, type, file\n");
+                            "cb, cm, cwp, lcb, stations, points, type, file, variant\n");
+}
+
+TEST(VesselInput, WigleyVariantWithAShapeKey) {
+  const auto path = write_temp_file("variant_shape.toml", hull + "variant = \"III\"\nalpha = 1.0\n[mass]\nkg = 0.1\n");
+  const auto result = run_cli("hydrostatics " + path);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.err, "seaway: error: " + path +
+                            ":5: hull.alpha = 1: conflicts with hull.variant = \"III\"; allowed: omit it (the "
+                            "variant fixes the shape; hull.length scales it)\n");
+}
+
+TEST(VesselInput, UnknownWigleyVariant) {
+  const auto path = write_temp_file("variant_unknown.toml", hull + "variant = \"V\"\n[mass]\nkg = 5.0\n");
+  const auto result = run_cli("hydrostatics " + path);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.err, "seaway: error: " + path +
+                            ":4: hull.variant = \"V\": unknown Wigley variant; allowed: parabolic, I, II, III, IV\n");
 }
 
 TEST(VesselInput, BothKgAndGm) {

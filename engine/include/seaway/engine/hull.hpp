@@ -32,6 +32,14 @@ struct WigleyParameters {
   double alpha = 0.0;     ///< [-]
 };
 
+/// Journée's four Wigley models (Journée 1992, TU Delft report 909, Table 1): L = 3 m, T = 0.1875 m,
+/// a1 = 0.2, a2 = 0; α = 1 for I and II, α = 0 for III and IV; B = 0.3 m (I, III: L/B = 10, B/T = 1.6) or
+/// 0.6 m (II, IV: L/B = 5, B/T = 3.2). The report's displacements are 0.0946, 0.1892, 0.0780 and 0.1560 m³
+/// (CB 0.561, 0.561, 0.462, 0.462). `model` is 1–4; 0 gives the classic parabolic Wigley hull (a1 = a2 = α = 0)
+/// with the proportions of I. The form is scaled geometrically to `length` [m]; the depth is 1.6 T (the models'
+/// freeboard is not in the report; it only matters for large heel).
+[[nodiscard]] WigleyParameters journee_wigley(int model, double length = 3.0);
+
 /// η(ξ, ζ) of the Wigley form above [-].
 [[nodiscard]] double wigley_eta(const WigleyParameters& p, double xi, double zeta);
 
