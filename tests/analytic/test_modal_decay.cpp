@@ -1,6 +1,8 @@
 // Calm-water behaviour of the modal time-domain model (issue 5 "Must hold: Calm water", "Time step",
-// "Bitwise reproducibility"): free decays against the frequency-domain twin's complex free-decay root, the
-// return to the hydrostatic equilibrium, the dt convergence order and bitwise reproducible runs.
+// "Bitwise reproducibility"): free heave, pitch and roll decays against the free decay the frequency-domain twin
+// predicts (the inverse Fourier transform of its H(ω), engine/modal_decay.hpp), the roll damping against the
+// input fraction, the return to the hydrostatic equilibrium of the hydrostatics module, the dt convergence
+// order and bitwise reproducible runs.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -9,6 +11,8 @@
 #include <numbers>
 #include <thread>
 
+#include "seaway/engine/hydrostatics.hpp"
+#include "seaway/engine/modal_decay.hpp"
 #include "seaway/engine/modal_model.hpp"
 #include "test_modal_fixture.hpp"
 
@@ -17,100 +21,123 @@ namespace {
 using namespace seaway;
 using Complex = std::complex<double>;
 
-// det S(ω) of the twin's system (the rows and columns `dofs` of the 6×6) −ω²(M + A) + iω(B + B_v + B_r) + C + K_r at
-// complex ω, with A and B at Re ω (the local continuation also used by decay_root of the Cummins model).
-Complex determinant(const engine::ModalSections& s, Complex w, double speed, const std::vector<int>& dofs) {
-  const auto r = s.response(w.real(), 0.5 * std::numbers::pi, speed);
-  engine::Matrix6d b = r.damping + s.restraint_damping();
-  b(3, 3) += s.roll_damping_linear();
-  engine::Matrix6d a = r.added_mass;
-  a(0, 0) = 0.0;  // response() adds the surge added mass; mass() holds it already
-  const Eigen::Matrix<Complex, 6, 6> m = -w * w * (s.mass() + a).cast<Complex>() +
-                                         Complex(0.0, 1.0) * w * b.cast<Complex>() +
-                                         (s.restoring() + s.restraint_stiffness(speed)).cast<Complex>();
-  Eigen::MatrixXcd sub(dofs.size(), dofs.size());
-  for (std::size_t i = 0; i < dofs.size(); ++i) {
-    for (std::size_t j = 0; j < dofs.size(); ++j) sub(Eigen::Index(i), Eigen::Index(j)) = m(dofs[i], dofs[j]);
-  }
-  return sub.determinant();
-}
-
-// The complex root ω = ω_d + iσ near `guess` (secant iteration; x ∝ Re e^{iωt}).
-Complex decay_root(const engine::ModalSections& s, Complex guess, double speed, const std::vector<int>& dofs) {
-  Complex w0 = guess, w1 = guess * 1.01;
-  Complex f0 = determinant(s, w0, speed, dofs), f1 = determinant(s, w1, speed, dofs);
-  for (int it = 0; it < 40 && std::abs(w1 - w0) > 1e-10 * std::abs(w1); ++it) {
-    const Complex w2 = w1 - f1 * (w1 - w0) / (f1 - f0);
-    w0 = w1, f0 = f1, w1 = w2, f1 = determinant(s, w1, speed, dofs);
-  }
-  return w1;
-}
-
-// Period and decay rate of a free decay from its up-crossings of the mean (after `t0`) and the log of
-// successive peak amplitudes.
+// Period and decay rate of a free decay: the mean spacing of the first `cycles` + 1 up-crossings of zero
+// (linear interpolation between samples) and the log decrement of the positive peaks over the same cycles
+// (σ = ln(x_0/x_m)/(m T)). Both series of a comparison go through this same estimator.
 struct Decay {
   double period = 0, rate = 0;
 };
-Decay measure(const std::vector<double>& x, double dt, double t0, int cycles) {
+Decay measure(const std::vector<double>& x, double dt, int cycles) {
   std::vector<double> crossings, peaks;
-  for (std::size_t j = 1; j < x.size(); ++j) {
-    if (double(j) * dt < t0) continue;
+  for (std::size_t j = 1; j + 1 < x.size(); ++j) {
     if (x[j - 1] < 0.0 && x[j] >= 0.0) crossings.push_back((double(j - 1) + x[j - 1] / (x[j - 1] - x[j])) * dt);
-    if (j + 1 < x.size() && x[j] > x[j - 1] && x[j] >= x[j + 1] && x[j] > 0) peaks.push_back(x[j]);
+    if (x[j] > x[j - 1] && x[j] >= x[j + 1] && x[j] > 0) peaks.push_back(x[j]);
   }
   Decay d;
-  const int n = std::min<int>(cycles, int(crossings.size()) - 1);
-  d.period = (crossings[std::size_t(n)] - crossings[0]) / n;
-  const int m = std::min<int>(cycles, int(peaks.size()) - 1);
-  d.rate = std::log(peaks[0] / peaks[std::size_t(m)]) / (m * d.period);
+  if (int(crossings.size()) <= cycles || int(peaks.size()) <= cycles) return d;
+  d.period = (crossings[std::size_t(cycles)] - crossings[0]) / cycles;
+  d.rate = std::log(peaks[0] / peaks[std::size_t(cycles)]) / (cycles * d.period);
   return d;
 }
 
-TEST(ModalDecay, RollAndHeaveDecaysMatchTheTwinsRoots) {
+TEST(ModalDecay, TwinSystemIsTheOneTheResponseSolves) {
+  // modal_system() rebuilds S(ω) from the twin's A, B and its constant parts; S·X must give back the exciting
+  // force for the twin's own RAO X (ModalSections::response), else the decay prediction is not the twin's.
   const auto vessel = test::merchant_vessel(21, 0.05);
-  engine::ModalSimulatorOptions options;
+  const engine::ModalSections sections(vessel, {});
+  for (double beta : {std::numbers::pi, 0.5 * std::numbers::pi, 0.75 * std::numbers::pi}) {
+    for (double omega : {0.3, 0.9, 1.5}) {
+      const auto r = sections.response(omega, beta, 0.0);
+      const engine::Vector6cd residual = engine::modal_system(sections, omega) * r.rao - r.excitation;
+      EXPECT_LT(residual.norm(), 1e-9 * r.excitation.norm()) << "omega " << omega << " beta " << beta;
+    }
+  }
+}
+
+TEST(ModalDecay, HeavePitchAndRollDecaysMatchTheTwinsFreeDecay) {
+  // The prediction of the frequency-domain model is the free decay it implies: the twin released from the
+  // same offset at rest, x(t) = −(2/π)∫ Im[H(ω)] S(0) x0 / ω cos ωt dω (engine/modal_decay.hpp), the exact linear
+  // solution with A(ω), B(ω). Its period and decay rate are measured with the same estimator as the
+  // time-domain run's. (The root of det S(ω) with A, B taken at Re ω is not that decay: for heave it gives
+  // 6.67 s against the decay's 6.38 s, docs/time_domain.md "Modal simulator: free decays".)
+  const auto vessel = test::merchant_vessel(21, 0.05);
   engine::RunSettings settings;
   settings.dt = 0.05;
-  settings.duration = 200.0;
   settings.ramp = 1.0;
   settings.linear = true;
-  for (const auto& [dof, offset, name] : {std::tuple{3, 0.1, "roll"}, std::tuple{2, 0.3, "heave"}}) {
+  std::unique_ptr<engine::TwinFreeDecay> twin;
+  struct Case {
+    int dof;
+    double offset;
+    const char* name;
+    int cycles;       // up-crossings used: while the amplitude is above ~5 % of the offset
+    double duration;  // [s]
+  };
+  for (const Case& c :
+       {Case{2, 0.3, "heave", 3, 80.0}, Case{4, 0.005, "pitch", 3, 80.0}, Case{3, 0.1, "roll", 5, 200.0}}) {
+    engine::ModalSimulatorOptions options;
     options.initial.assign(12, 0.0);
-    options.initial[std::size_t(dof)] = offset;
+    options.initial[std::size_t(c.dof)] = c.offset;
     const engine::ModalSimulator sim(vessel, 0.0, options);
+    if (!twin) twin = std::make_unique<engine::TwinFreeDecay>(sim.sections());
     auto ws = sim.make_workspace();
+    settings.duration = c.duration;
     // A calm sea: a regular wave of zero amplitude is refused, so a vanishing one is used.
-    const auto result = sim.run_regular(1e-12, 0.5, std::numbers::pi, settings, {{name}}, *ws);
+    const auto result = sim.run_regular(1e-12, 0.5, std::numbers::pi, settings, {{c.name}}, *ws);
     ASSERT_EQ(result.status, engine::RunStatus::completed);
-    const double c = sim.sections().restoring()(dof, dof);
-    const double i = sim.sections().mass()(dof, dof) + sim.sections().added_mass_infinite()(dof, dof);
-    // The lateral (sway, roll, yaw) or vertical (heave, pitch) subsystem the decay excites at U = 0.
-    const std::vector<int> dofs = dof == 3 ? std::vector<int>{1, 3, 5} : std::vector<int>{2, 4};
-    const Complex root = decay_root(sim.sections(), Complex(std::sqrt(c / i), 0.0), 0.0, dofs);
-    const auto d = measure(result.series[0], settings.dt, 2.0, dof == 3 ? 5 : 2);
-    // Natural period within 2 % for roll (issue 5). Heave (ζ ≈ 0.15, a'33 varying fast with ω) only within
-    // 5 %: its up-crossing period over the first two cycles and the root of the locally continued a(ω)
-    // differ by 4 % (docs/time_domain.md "Verification"). The decay rate (the input viscous fraction plus
-    // the wave damping, both in the twin) within 5 %.
-    EXPECT_NEAR(d.period / (2.0 * std::numbers::pi / root.real()), 1.0, dof == 3 ? 0.02 : 0.05)
-        << name << " root " << root << " period " << d.period << " rate " << d.rate;
-    EXPECT_NEAR(d.rate / root.imag(), 1.0, 0.05) << name;
-    if (dof == 3) {
-      // The roll damping is the input fraction: ζ = σ/ω_n of the root without the wave damping ≈ 0.05
-      // (the 2D roll wave damping of this hull is small; the remainder is checked against the twin above).
-      EXPECT_NEAR(d.rate / std::abs(root), 0.05, 0.01);
+    const auto& td = result.series[0];
+    engine::Vector6d x0 = engine::Vector6d::Zero();
+    x0(c.dof) = c.offset;
+    const auto fd6 = twin->decay(x0, settings.dt, td.size());
+    std::vector<double> fd(fd6.size());
+    for (std::size_t j = 0; j < fd.size(); ++j) fd[j] = fd6[j](c.dof);
+    // The quadrature gives back the offset at t = 0 (x(0) = H(0) S(0) x0 = x0).
+    EXPECT_NEAR(fd[0] / c.offset, 1.0, 1e-4) << c.name;
+    const auto a = measure(td, settings.dt, c.cycles), b = measure(fd, settings.dt, c.cycles);
+    ASSERT_GT(b.period, 0.0) << c.name;
+    // Issue 5: the natural period within 2 %; the decay rate within 2 % as well.
+    EXPECT_NEAR(a.period / b.period, 1.0, 0.02) << c.name << " period " << a.period << " s vs " << b.period;
+    EXPECT_NEAR(a.rate / b.rate, 1.0, 0.02) << c.name << " rate " << a.rate << " 1/s vs " << b.rate;
+    // The whole record: within 1 % of the offset at every sample (the period alone would not show a wrong
+    // amplitude or a slow drift).
+    double worst = 0;
+    for (std::size_t j = 0; j < td.size(); ++j) worst = std::max(worst, std::abs(td[j] - fd[j]));
+    EXPECT_LT(worst, 0.01 * c.offset) << c.name;
+    RecordProperty(std::string(c.name) + "_period_td", std::to_string(a.period));
+    RecordProperty(std::string(c.name) + "_period_twin", std::to_string(b.period));
+    std::printf(
+        "%s: period %.5f s (time domain) vs %.5f s (twin), %+.3f %%; rate %.5f vs %.5f 1/s; max |diff| "
+        "%.3g of the offset\n",
+        c.name, a.period, b.period, 100.0 * (a.period / b.period - 1.0), a.rate, b.rate, worst / c.offset);
+    if (c.dof == 3) {
+      // The roll damping is the input fraction ζ1 = 0.05 plus the (small) wave damping: ζ from the
+      // log decrement δ = σT, ζ = δ/√(4π² + δ²), minus the wave part B44(ω)/(2√((I44 + A44(ω)) C44)) of the
+      // twin at the decay's frequency.
+      const double delta = a.rate * a.period,
+                   zeta = delta / std::sqrt(4.0 * std::numbers::pi * std::numbers::pi + delta * delta);
+      const double w = 2.0 * std::numbers::pi / a.period;
+      const auto r = sim.sections().response(w, 0.5 * std::numbers::pi, 0.0);
+      const double inertia = sim.sections().mass()(3, 3) + r.added_mass(3, 3);
+      const double zeta_wave = r.damping(3, 3) / (2.0 * std::sqrt(inertia * sim.sections().restoring()(3, 3)));
+      std::printf("roll: zeta %.5f, wave part %.5f, viscous %.5f (input 0.05)\n", zeta, zeta_wave, zeta - zeta_wave);
+      EXPECT_NEAR(zeta - zeta_wave, 0.05, 0.001);
     }
   }
 }
 
 TEST(ModalDecay, ReturnsToTheHydrostaticEquilibrium) {
-  // Released from 0.3 m heave, 2° roll and 0.3° pitch, the nonlinear model settles back to the calm-water
-  // floating position of the hydrostatics module (η = 0: the vessel is built at its displacement, G above B).
+  // Released from 0.3 m heave, 2° roll and 0.3° pitch, the nonlinear model settles at the calm-water floating
+  // position of the hydrostatics module (`seaway hydrostatics`: the free-trim equilibrium at zero heel of
+  // gz_curve_free_trim, at the displacement ∇ the vessel is built for): heave −level, pitch = trim, roll 0.
   const auto vessel = test::merchant_vessel(21, 0.1);
+  const auto equilibrium = engine::gz_curve_free_trim(vessel.hull, vessel.mass.kg, vessel.mass.lcg, {0.0}).front();
+  const auto hydro = engine::compute_hydrostatics(vessel.hull, vessel.mass.kg);
   engine::ModalSimulatorOptions options;
   options.initial.assign(12, 0.0);
   options.initial[2] = 0.3, options.initial[3] = 2.0 * std::numbers::pi / 180, options.initial[4] = 0.005;
   const engine::ModalSimulator sim(vessel, 0.0, options);
+  // The vessel floats at its displacement: ρ∇ = m (0.1 %).
+  EXPECT_NEAR(sim.sections().strip().rho() * hydro.volume / vessel.mass.mass, 1.0, 1e-3);
   engine::RunSettings settings;
   settings.dt = 0.05;
   settings.duration = 300.0;
@@ -118,9 +145,19 @@ TEST(ModalDecay, ReturnsToTheHydrostaticEquilibrium) {
   auto ws = sim.make_workspace();
   const auto result = sim.run_regular(1e-12, 0.5, std::numbers::pi, settings, {{"heave", "roll", "pitch"}}, *ws);
   ASSERT_EQ(result.status, engine::RunStatus::completed);
-  EXPECT_NEAR(result.series[0].back(), 0.0, 0.01);  // heave [m], 3 % of the offset
-  EXPECT_NEAR(result.series[1].back(), 0.0, 2e-3);  // roll [rad]
-  EXPECT_NEAR(result.series[2].back(), 0.0, 2e-4);  // pitch [rad]
+  // The mean over the last two roll periods (2 × 22 s) removes what is left of the oscillation.
+  auto tail_mean = [&](std::size_t o) {
+    const auto& x = result.series[o];
+    const std::size_t n = std::size_t(44.0 / settings.dt);
+    double sum = 0;
+    for (std::size_t j = x.size() - n; j < x.size(); ++j) sum += x[j];
+    return sum / double(n);
+  };
+  std::printf("settled: heave %.4g m (expected %.4g), roll %.4g rad, pitch %.4g rad (expected %.4g)\n", tail_mean(0),
+              -equilibrium.level, tail_mean(1), tail_mean(2), equilibrium.trim);
+  EXPECT_NEAR(tail_mean(0), -equilibrium.level, 1e-4);  // heave [m]: 0.03 % of the offset
+  EXPECT_NEAR(tail_mean(1), 0.0, 1e-5);                 // roll [rad]: 0.03 % of the offset
+  EXPECT_NEAR(tail_mean(2), equilibrium.trim, 2e-6);    // pitch [rad]: 0.04 % of the offset
 }
 
 TEST(ModalDecay, TimeStepConvergenceShowsSecondOrder) {
