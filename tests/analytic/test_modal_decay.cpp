@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <thread>
@@ -123,6 +124,72 @@ TEST(ModalDecay, HeavePitchAndRollDecaysMatchTheTwinsFreeDecay) {
       EXPECT_NEAR(zeta - zeta_wave, 0.05, 0.001);
     }
   }
+}
+
+// The extinction curve of a roll decay: per half cycle between successive extrema φ_n, φ_n+1 (|φ| > 0.01 rad)
+// of mean φm, the straight-line fit Δφ/φm = a + b φm (least squares).
+struct Extinction {
+  double a = 0, b = 0, omega = 0;  // intercept [-], slope [1/rad], mean frequency π/(half period) [rad/s]
+  std::size_t extrema = 0;
+};
+Extinction extinction(const std::vector<double>& x, double dt) {
+  std::vector<double> extrema, times;
+  for (std::size_t j = 1; j + 1 < x.size(); ++j) {
+    if ((x[j] - x[j - 1]) * (x[j + 1] - x[j]) < 0.0 && std::abs(x[j]) > 0.01) {
+      extrema.push_back(std::abs(x[j]));
+      times.push_back(double(j) * dt);
+    }
+  }
+  Extinction e;
+  e.extrema = extrema.size();
+  if (extrema.size() < 3) return e;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = double(extrema.size() - 1);
+  for (std::size_t i = 0; i + 1 < extrema.size(); ++i) {
+    const double m = 0.5 * (extrema[i] + extrema[i + 1]), y = (extrema[i] - extrema[i + 1]) / m;
+    sx += m, sy += y, sxx += m * m, sxy += m * y;
+  }
+  e.b = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  e.a = (sy - e.b * sx) / n;
+  e.omega = std::numbers::pi / ((times.back() - times.front()) / n);
+  return e;
+}
+
+TEST(ModalDecay, QuadraticRollDampingFollowsTheEquivalentLinearisation) {
+  // Nonlinear roll decays from 0.15 rad with ζ1 = 0.05 and ζ2 = 0.5 or 0 (moment ζ2 (I44 + A44) |φ̇|φ̇). The
+  // energy balance of the equivalent linearisation (B_eq = (8/3π) ω φa B2; Himeno 1981, the extinction
+  // curve) gives per half cycle Δφ/φm = a + b φm with a = 2 tanh(πζ/(2√(1 − ζ²))) (linear: φ_n+1/φ_n =
+  // e^{−σT/2}; ζ = ζ1 plus the twin's wave damping) and b = (4/3) ζ2 from the quadratic term. The run with
+  // ζ2 = 0 gives the slope the large-angle hydrostatics alone produce; the difference is the quadratic part.
+  const double zeta1 = 0.05, zeta2 = 0.5;
+  engine::RunSettings settings;
+  settings.dt = 0.05;
+  settings.duration = 160.0;
+  settings.ramp = 1.0;
+  std::array<Extinction, 2> fits;
+  double zeta = 0;
+  for (int q = 0; q < 2; ++q) {
+    engine::ModalSimulatorOptions options;
+    options.initial.assign(12, 0.0);
+    options.initial[3] = 0.15;
+    const engine::ModalSimulator sim(test::merchant_vessel(21, zeta1, q == 0 ? 0.0 : zeta2), 0.0, options);
+    auto ws = sim.make_workspace();
+    const auto result = sim.run_regular(1e-12, 0.5, std::numbers::pi, settings, {{"roll"}}, *ws);
+    ASSERT_EQ(result.status, engine::RunStatus::completed);
+    fits[std::size_t(q)] = extinction(result.series[0], settings.dt);
+    ASSERT_GE(fits[std::size_t(q)].extrema, 6u);
+    const auto r = sim.sections().response(fits[std::size_t(q)].omega, 0.5 * std::numbers::pi, 0.0);
+    const double inertia = sim.sections().mass()(3, 3) + r.added_mass(3, 3);
+    zeta = zeta1 + r.damping(3, 3) / (2.0 * std::sqrt(inertia * sim.sections().restoring()(3, 3)));
+    std::printf("zeta2 = %.2f: extinction a = %.5f, b = %.5f over %zu extrema; B2/(I44 + A44) = %.5f\n",
+                q == 0 ? 0.0 : zeta2, fits[std::size_t(q)].a, fits[std::size_t(q)].b, fits[std::size_t(q)].extrema,
+                sim.sections().roll_damping_quadratic() / inertia);
+  }
+  const double a = 2.0 * std::tanh(std::numbers::pi * zeta / (2.0 * std::sqrt(1.0 - zeta * zeta)));
+  std::printf("expected a = %.5f, quadratic slope %.5f; measured %.5f\n", a, 4.0 / 3.0 * zeta2, fits[1].b - fits[0].b);
+  EXPECT_NEAR(fits[0].a / a, 1.0, 0.05);
+  EXPECT_NEAR(fits[1].a / a, 1.0, 0.05);
+  EXPECT_NEAR((fits[1].b - fits[0].b) / (4.0 / 3.0 * zeta2), 1.0, 0.05);
 }
 
 TEST(ModalDecay, ReturnsToTheHydrostaticEquilibrium) {
