@@ -190,6 +190,24 @@ TEST(ModalDecay, QuadraticRollDampingFollowsTheEquivalentLinearisation) {
   EXPECT_NEAR(fits[0].a / a, 1.0, 0.05);
   EXPECT_NEAR(fits[1].a / a, 1.0, 0.05);
   EXPECT_NEAR((fits[1].b - fits[0].b) / (4.0 / 3.0 * zeta2), 1.0, 0.05);
+  // Brute force of the linearisation's own error: φ̈ + 2ζω φ̇ + ζ2 |φ̇|φ̇ + ω²φ = 0 from 0.15 rad (RK4, dt/5),
+  // through the same fit: the quadratic slope of the model within 2 % of this one's.
+  const double w = fits[1].omega / std::sqrt(1.0 - zeta * zeta), h = settings.dt / 5.0;
+  auto rate = [&](double p, double v) { return -2.0 * zeta * w * v - zeta2 * std::abs(v) * v - w * w * p; };
+  std::vector<double> x;
+  double p = 0.15, v = 0.0;
+  for (std::size_t j = 0; j <= std::size_t(settings.duration / h); ++j) {
+    if (j % 5 == 0) x.push_back(p);
+    const double k1p = v, k1v = rate(p, v);
+    const double k2p = v + 0.5 * h * k1v, k2v = rate(p + 0.5 * h * k1p, v + 0.5 * h * k1v);
+    const double k3p = v + 0.5 * h * k2v, k3v = rate(p + 0.5 * h * k2p, v + 0.5 * h * k2v);
+    const double k4p = v + h * k3v, k4v = rate(p + h * k3p, v + h * k3v);
+    p += h / 6.0 * (k1p + 2.0 * k2p + 2.0 * k3p + k4p), v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+  }
+  const auto sdof = extinction(x, settings.dt);
+  std::printf("one-degree-of-freedom brute force: a = %.5f, b = %.5f\n", sdof.a, sdof.b);
+  EXPECT_NEAR((fits[1].b - fits[0].b) / sdof.b, 1.0, 0.02);
+  EXPECT_NEAR(fits[1].a / sdof.a, 1.0, 0.02);
 }
 
 TEST(ModalDecay, ReturnsToTheHydrostaticEquilibrium) {
