@@ -15,6 +15,7 @@
 #include "seaway/engine/hydrostatics.hpp"
 #include "seaway/engine/modal_decay.hpp"
 #include "seaway/engine/modal_model.hpp"
+#include "seaway/kernels/error.hpp"
 #include "test_modal_fixture.hpp"
 
 namespace {
@@ -53,6 +54,19 @@ TEST(ModalDecay, TwinSystemIsTheOneTheResponseSolves) {
       EXPECT_LT(residual.norm(), 1e-9 * r.excitation.norm()) << "omega " << omega << " beta " << beta;
     }
   }
+  // Invalid quadrature settings are refused before any work (docs/conventions.md message format).
+  auto message = [&](const engine::FreeDecayOptions& o) {
+    try {
+      const engine::TwinFreeDecay twin(sections, o);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(message({0.0, 0.04, 0.0}), "command line: d_omega = 0: not positive; allowed: d_omega > 0 rad/s");
+  EXPECT_EQ(message({0.002, -1.0, 0.0}),
+            "command line: coefficient_step = -1: not positive; allowed: coefficient_step > 0 rad/s");
+  EXPECT_EQ(message({0.002, 0.04, -2.0}), "command line: omega_max = -2: negative; allowed: omega_max >= 0 rad/s");
 }
 
 TEST(ModalDecay, HeavePitchAndRollDecaysMatchTheTwinsFreeDecay) {
