@@ -304,9 +304,10 @@ void read_spec(const Reader& r, CampaignSpec& s) {
   }
   r.strings("statistics.fits", s.fits);
   for (std::size_t i = 0; i < s.fits.size(); ++i) {
-    require_one_of(s.fits[i], {"gumbel", "gev"}, r, "statistics.fits");
+    require_one_of(s.fits[i], {"gumbel", "gev", "gpd"}, r, "statistics.fits");
   }
   r.number("statistics.target_duration", s.target_duration);
+  r.number("statistics.pot_quantile", s.pot_quantile);
   r.number("long_term.life_years", s.life_years);
   r.numbers("long_term.return_periods", s.return_periods);
   r.numbers("long_term.probability_levels", s.probability_levels);
@@ -410,7 +411,7 @@ const std::vector<CampaignKey>& campaign_keys() {
           "S-N curve: dnv:ENV:CURVE or custom:m,loga[,...]"),
       key("responses.fatigue[].stress_factor", "number", "MPa/unit", "1", "load range to stress range", 0, false),
       key("responses.fatigue[].scf", "number", "-", "1", "stress concentration factor", 0, false, 100),
-      key("statistics.fits", "string list", "-", "[\"gumbel\"]", "fits of the realization maxima: gumbel, gev"),
+      key("statistics.fits", "string list", "-", "[\"gumbel\"]", "fits per condition: gumbel, gev (maxima), gpd (peaks)"),
       key("statistics.target_duration", "number", "s", "10800", "duration of the most probable maximum", 0, false, 1e9),
       key("long_term.life_years", "number", "year", "25", "design life", 0, false, 1000),
       key("long_term.return_periods", "number list", "year", "[1, 25]", "return periods of the return levels", 0, false,
@@ -431,6 +432,8 @@ const std::vector<CampaignKey>& campaign_keys() {
       key("operability.criteria[].velocity_threshold", "number", "m/s", "required for slamming",
           "re-entry relative velocity of slamming, Ochi (1964): 0.093 sqrt(g L)", 0, false, 1e3),
       key("storage.series_budget_mb", "number", "MB", "512", "disk budget of --save-series", 0, true),
+      key("statistics.pot_quantile", "number", "-", "0.9",
+          "threshold of the gpd fit (peaks over threshold): this quantile of each condition's peaks", 0.5, true, 1, false),
   };
   return keys;
 }

@@ -102,6 +102,7 @@ struct CampaignSpec {
   // [statistics]
   std::vector<std::string> fits{"gumbel"};
   double target_duration = 10800;  ///< [s] duration of the MPM / quantiles
+  double pot_quantile = 0.9;       ///< POT/GPD threshold: this quantile of each condition's peaks [-]
   // [long_term]
   double life_years = 25;
   std::vector<double> return_periods{1.0, 25.0};  ///< [years]

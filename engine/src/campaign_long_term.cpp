@@ -1,0 +1,244 @@
+// The long-term combination of a campaign, condition by condition (campaign_long_term.hpp).
+#include "campaign_long_term.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <tuple>
+
+#include "seaway/kernels/error.hpp"
+#include "seaway/kernels/extreme_value_fits.hpp"
+#include "seaway/kernels/rng.hpp"
+
+namespace seaway::engine::results {
+
+namespace {
+
+// Up to this many realizations per condition, equal resamples share one fit (with 2 realizations and 200
+// replicates there are 3 distinct resamples); above it a repeated resample is improbable and the sorted
+// draws of every replicate (replicates × realizations indices) are not kept.
+constexpr std::size_t kShareFitsUpTo = 64;
+
+}  // namespace
+
+void ConditionPeaks::add(std::span<const double> peaks) {
+  values.insert(values.end(), peaks.begin(), peaks.end());
+  offsets.push_back(values.size());
+}
+
+std::vector<double> ConditionPeaks::pooled(std::span<const std::size_t> picks) const {
+  std::size_t size = 0;
+  for (const auto j : picks) size += offsets[j + 1] - offsets[j];
+  std::vector<double> out;
+  out.reserve(size);
+  for (const auto j : picks) {
+    out.insert(out.end(), values.begin() + static_cast<std::ptrdiff_t>(offsets[j]),
+               values.begin() + static_cast<std::ptrdiff_t>(offsets[j + 1]));
+  }
+  return out;
+}
+
+std::vector<std::size_t> resample_picks(std::size_t realizations, std::uint64_t seed, std::size_t condition,
+                                        std::size_t replicate) {
+  const kernels::RealizationRng rng(seed, static_cast<std::uint32_t>(condition), static_cast<std::uint32_t>(replicate));
+  std::vector<std::size_t> picks(realizations);
+  for (std::size_t draw = 0; draw < realizations; ++draw) {
+    const double u = rng.uniform(kernels::Stream::phase, static_cast<std::uint32_t>(draw));
+    picks[draw] = std::min(realizations - 1, static_cast<std::size_t>(u * static_cast<double>(realizations)));
+  }
+  std::sort(picks.begin(), picks.end());
+  return picks;
+}
+
+kernels::BootstrapEstimate summarise(double estimate, std::vector<double> replicates, double confidence) {
+  kernels::BootstrapEstimate out;
+  out.estimate = estimate;
+  const auto n = static_cast<double>(replicates.size());
+  const double mean = std::accumulate(replicates.begin(), replicates.end(), 0.0) / n;
+  double variance = 0;
+  for (const double v : replicates) variance += (v - mean) * (v - mean) / std::max(1.0, n - 1);
+  out.standard_error = std::sqrt(variance);
+  std::sort(replicates.begin(), replicates.end());
+  // The p-quantile by linear interpolation between order statistics.
+  const auto quantile = [&](double p) {
+    const double position = p * static_cast<double>(replicates.size() - 1);
+    const auto below = static_cast<std::size_t>(position);
+    const auto above = std::min(below + 1, replicates.size() - 1);
+    return replicates[below] + (position - static_cast<double>(below)) * (replicates[above] - replicates[below]);
+  };
+  out.lo = quantile(0.5 * (1 - confidence));
+  out.hi = quantile(0.5 * (1 + confidence));
+  out.replicates = std::move(replicates);  // sorted
+  return out;
+}
+
+LongTermAccumulator::LongTermAccumulator(kernels::PeakModel model, int replicates, std::uint64_t seed, double duration,
+                                         bool with_damage)
+    : model_(model),
+      replicates_(static_cast<std::size_t>(std::max(0, replicates))),
+      seed_(seed),
+      duration_(duration),
+      with_damage_(with_damage) {
+  auto shape = std::make_shared<kernels::ExtremeFit>();
+  shape->model =
+      model == kernels::PeakModel::rayleigh ? kernels::ExtremeModel::rayleigh : kernels::ExtremeModel::weibull;
+  shape_ = std::move(shape);
+}
+
+LongTermAccumulator::Fit LongTermAccumulator::fit(const std::vector<double>& pooled, std::size_t realizations) const {
+  auto f = model_ == kernels::PeakModel::rayleigh ? kernels::fit_rayleigh(pooled) : kernels::fit_weibull(pooled);
+  return {std::move(f.params), static_cast<double>(pooled.size()) / (static_cast<double>(realizations) * duration_)};
+}
+
+kernels::ShortTermCondition LongTermAccumulator::short_term(std::size_t condition, const Fit& fit) const {
+  return {weights_[condition], fit.rate,
+          [shape = shape_, params = fit.params](double x) { return 1 - kernels::fitted_cdf(*shape, params, x); }};
+}
+
+void LongTermAccumulator::add(double weight, const ConditionPeaks& peaks, std::span<const double> damage) {
+  const std::size_t index = weights_.size();
+  const std::size_t n = peaks.realizations();
+  weights_.push_back(weight);
+  std::vector<std::size_t> all(n);
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  if (!original_failed_) {
+    try {
+      original_.push_back(fit(peaks.pooled(all), n));
+    } catch (const Error&) {
+      original_failed_ = true;  // kernels::long_term_from_peaks would throw: no distribution
+    }
+  }
+  const auto mean_damage = [&](std::span<const std::size_t> picks) {
+    double sum = 0;
+    for (const auto j : picks) sum += damage[j];
+    return sum / static_cast<double>(picks.size());
+  };
+  const bool damage_kept = with_damage_ && damage.size() >= n;
+  if (with_damage_) {
+    damage_.push_back(damage_kept ? mean_damage(all) : 0.0);
+    damage_replicates_.emplace_back(replicates_, 0.0);
+  }
+  const bool fits_wanted = !original_failed_ && !bootstrap_failed_;
+  auto& distinct = distinct_.emplace_back();
+  auto& which = which_.emplace_back();
+  try {
+    if (n <= kShareFitsUpTo) {
+      std::map<std::vector<std::size_t>, std::uint32_t> seen;
+      std::vector<std::vector<std::size_t>> resamples;
+      which.resize(replicates_);
+      for (std::size_t rep = 0; rep < replicates_; ++rep) {
+        auto picks = resample_picks(n, seed_, index, rep);
+        if (damage_kept) damage_replicates_.back()[rep] = mean_damage(picks);
+        const auto [it, fresh] = seen.emplace(picks, static_cast<std::uint32_t>(resamples.size()));
+        if (fresh) resamples.push_back(std::move(picks));
+        which[rep] = it->second;
+      }
+      if (fits_wanted) {
+        distinct.resize(resamples.size());
+        tbb::parallel_for(std::size_t{0}, resamples.size(),
+                          [&](std::size_t d) { distinct[d] = fit(peaks.pooled(resamples[d]), n); });
+      }
+    } else {
+      if (fits_wanted) distinct.resize(replicates_);
+      tbb::parallel_for(std::size_t{0}, replicates_, [&](std::size_t rep) {
+        const auto picks = resample_picks(n, seed_, index, rep);
+        if (damage_kept) damage_replicates_.back()[rep] = mean_damage(picks);
+        if (fits_wanted) distinct[rep] = fit(peaks.pooled(picks), n);
+      });
+    }
+  } catch (const Error&) {
+    bootstrap_failed_ = true;  // kernels::bootstrap_return_levels would throw: no return levels
+  }
+}
+
+kernels::LongTermDistribution LongTermAccumulator::distribution() const {
+  std::vector<kernels::ShortTermCondition> conditions;
+  for (std::size_t i = 0; i < original_.size(); ++i) conditions.push_back(short_term(i, original_[i]));
+  return kernels::LongTermDistribution(std::move(conditions));
+}
+
+std::vector<kernels::BootstrapEstimate> LongTermAccumulator::return_levels(const std::vector<double>& years,
+                                                                           double confidence) const {
+  const auto original = distribution();
+  std::vector<std::vector<double>> values(years.size(), std::vector<double>(replicates_));
+  tbb::parallel_for(std::size_t{0}, replicates_, [&](std::size_t rep) {
+    std::vector<kernels::ShortTermCondition> sample;
+    for (std::size_t i = 0; i < weights_.size(); ++i)
+      sample.push_back(short_term(i, distinct_[i][which_[i].empty() ? rep : which_[i][rep]]));
+    const kernels::LongTermDistribution replicate(std::move(sample));
+    for (std::size_t y = 0; y < years.size(); ++y) values[y][rep] = replicate.return_level(years[y]);
+  });
+  std::vector<kernels::BootstrapEstimate> out;
+  for (std::size_t y = 0; y < years.size(); ++y)
+    out.push_back(summarise(original.return_level(years[y]), std::move(values[y]), confidence));
+  return out;
+}
+
+kernels::BootstrapEstimate LongTermAccumulator::lifetime_damage(double t_life, double confidence) const {
+  // Σ p_i D̄_i / T_sim · T_life, summed in condition order as kernels::bootstrap_lifetime_damage.
+  const auto total = [&](const auto& damage_of) {
+    double sum = 0;
+    for (std::size_t i = 0; i < weights_.size(); ++i) sum += weights_[i] * damage_of(i) / duration_;
+    return sum * t_life;
+  };
+  std::vector<double> values(replicates_);
+  for (std::size_t rep = 0; rep < replicates_; ++rep)
+    values[rep] = total([&](std::size_t i) { return damage_replicates_[i][rep]; });
+  return summarise(total([&](std::size_t i) { return damage_[i]; }), std::move(values), confidence);
+}
+
+}  // namespace seaway::engine::results
+
+namespace seaway::engine::results {
+
+EventAccumulator::EventAccumulator(int replicates, std::uint64_t seed, double duration)
+    : replicates_(static_cast<std::size_t>(std::max(0, replicates))), seed_(seed), duration_(duration) {}
+
+void EventAccumulator::add(double weight, std::span<const std::int64_t> events, std::span<const std::int64_t> cycles,
+                           double spectral_event_rate, double spectral_cycle_rate) {
+  const std::size_t index = weights_.size();
+  const std::size_t n = std::min(events.size(), cycles.size());
+  const auto rates = [&](std::span<const std::size_t> picks) {
+    double e = 0, c = 0;
+    for (const auto j : picks) e += double(events[j]), c += double(cycles[j]);
+    const double exposure = static_cast<double>(picks.size()) * duration_;
+    return std::pair{e / exposure, c / exposure};
+  };
+  std::vector<std::size_t> all(n);
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  const auto [e, c] = rates(all);
+  weights_.push_back(weight), events_.push_back(e), cycles_.push_back(c);
+  auto& er = events_replicates_.emplace_back(replicates_);
+  auto& cr = cycles_replicates_.emplace_back(replicates_);
+  for (std::size_t rep = 0; rep < replicates_; ++rep) {
+    std::tie(er[rep], cr[rep]) = rates(resample_picks(n, seed_, index, rep));
+  }
+  spectral_events_ += weight * spectral_event_rate;
+  spectral_cycles_ += weight * spectral_cycle_rate;
+}
+
+EventAccumulator::Result EventAccumulator::result(double confidence) const {
+  Result out;
+  for (const double w : weights_) out.weight += w;
+  const auto combine = [&](const auto& events_of, const auto& cycles_of) {
+    double e = 0, c = 0;
+    for (std::size_t i = 0; i < weights_.size(); ++i) e += weights_[i] * events_of(i), c += weights_[i] * cycles_of(i);
+    return std::pair{3600.0 * e / out.weight, c > 0 ? e / c : std::nan("")};
+  };
+  std::vector<double> per_hour(replicates_), probability(replicates_);
+  for (std::size_t rep = 0; rep < replicates_; ++rep) {
+    std::tie(per_hour[rep], probability[rep]) = combine([&](std::size_t i) { return events_replicates_[i][rep]; },
+                                                        [&](std::size_t i) { return cycles_replicates_[i][rep]; });
+  }
+  const auto [h, p] = combine([&](std::size_t i) { return events_[i]; }, [&](std::size_t i) { return cycles_[i]; });
+  out.events_per_hour = summarise(h, std::move(per_hour), confidence);
+  out.probability = summarise(p, std::move(probability), confidence);
+  out.spectral_events_per_hour = out.weight > 0 ? 3600.0 * spectral_events_ / out.weight : std::nan("");
+  out.spectral_probability = spectral_cycles_ > 0 ? spectral_events_ / spectral_cycles_ : std::nan("");
+  return out;
+}
+
+}  // namespace seaway::engine::results
