@@ -28,7 +28,9 @@ const std::vector<ReportTable>& report_tables() {
        "(SELECT count(*) FROM realizations WHERE status = 'failed') AS failed, "
        "(SELECT count(*) FROM realizations WHERE status = 'pending') AS pending, "
        "(SELECT 1.0 - coalesce(sum(probability), 0) FROM conditions) AS skipped_probability"},
-      {"conditions", "Per condition and response: Monte Carlo (mean over realizations, standard error) and spectral",
+      {"conditions",
+       "Per condition and response: Monte Carlo (mean over realizations, standard error) and spectral (linear) "
+       "references: RMS, expected record maximum (Rice), damage per record (narrow band, Dirlik)",
        "SELECT c.condition_id AS cond, c.hs, c.tz, c.heading_deg AS heading, c.speed_mps AS speed, s.response, "
        "(SELECT realizations FROM condition_results r WHERE r.condition_id = c.condition_id AND r.response = "
        "s.response AND quantity = 'rms') AS n, "
@@ -38,20 +40,58 @@ const std::vector<ReportTable>& report_tables() {
        "s.response AND quantity = 'rms') AS rms_se, s.rms AS rms_spectral, "
        "(SELECT value FROM condition_results r WHERE r.condition_id = c.condition_id AND r.response = s.response "
        "AND quantity = 'mean_max') AS max_mc, "
+       "(SELECT standard_error FROM condition_results r WHERE r.condition_id = c.condition_id AND r.response = "
+       "s.response AND quantity = 'mean_max') AS max_se, "
        "(SELECT value FROM condition_results r WHERE r.condition_id = c.condition_id AND r.response = s.response "
-       "AND quantity = 'damage') AS damage_mc, s.damage_dirlik AS damage_dirlik "
+       "AND quantity = 'spectral_expected_max') AS max_rice, "
+       "(SELECT value FROM condition_results r WHERE r.condition_id = c.condition_id AND r.response = s.response "
+       "AND quantity = 'damage') AS damage_mc, "
+       "(SELECT standard_error FROM condition_results r WHERE r.condition_id = c.condition_id AND r.response = "
+       "s.response AND quantity = 'damage') AS damage_se, s.damage_narrow_band AS damage_narrow_band, "
+       "s.damage_dirlik AS damage_dirlik "
        "FROM conditions c JOIN spectral_references s USING (condition_id) ORDER BY c.condition_id, s.response"},
-      {"fits", "Fits of the realization maxima per condition",
-       "SELECT condition_id AS cond, response, quantity, value, standard_error, realizations FROM condition_results "
-       "WHERE quantity LIKE 'gumbel%' OR quantity LIKE 'gev%' ORDER BY condition_id, response, quantity"},
-      {"events", "Slamming and green water per condition: events per cycle, Monte Carlo and spectral",
+      {"fits",
+       "Fits per condition: Gumbel, GEV of the realization maxima, GPD of the peaks over threshold; level_target "
+       "is exceeded once in statistics.target_duration, next to the spectral Rayleigh most probable maximum",
+       "SELECT r.condition_id AS cond, r.response, r.quantity, r.value, r.standard_error, r.realizations, "
+       "CASE WHEN r.quantity LIKE '%_level_target' THEN s.mpm_rayleigh END AS mpm_spectral FROM condition_results r "
+       "LEFT JOIN spectral_references s ON s.condition_id = r.condition_id AND s.response = r.response "
+       "WHERE r.quantity LIKE 'gumbel%' OR r.quantity LIKE 'gev%' OR r.quantity LIKE 'gpd%' "
+       "ORDER BY r.condition_id, r.response, r.quantity"},
+      {"events", "Slamming and green water per condition: events per cycle and per hour, Monte Carlo and spectral",
        "SELECT m.condition_id AS cond, m.response AS criterion, m.value AS probability_mc, m.standard_error AS "
-       "probability_se, s.value AS probability_spectral, m.realizations FROM condition_results m LEFT JOIN "
-       "condition_results s ON s.condition_id = m.condition_id AND s.response = m.response AND s.quantity = "
-       "'spectral_probability' WHERE m.quantity = 'probability' ORDER BY m.condition_id, m.response"},
+       "probability_se, s.value AS probability_spectral, h.value AS per_hour_mc, h.standard_error AS per_hour_se, "
+       "hs.value AS per_hour_spectral, m.realizations FROM condition_results m "
+       "LEFT JOIN condition_results s ON s.condition_id = m.condition_id AND s.response = m.response AND "
+       "s.quantity = 'spectral_probability' "
+       "LEFT JOIN condition_results h ON h.condition_id = m.condition_id AND h.response = m.response AND "
+       "h.quantity = 'events_per_hour' "
+       "LEFT JOIN condition_results hs ON hs.condition_id = m.condition_id AND hs.response = m.response AND "
+       "hs.quantity = 'spectral_events_per_hour' "
+       "WHERE m.quantity = 'probability' ORDER BY m.condition_id, m.response"},
+      {"events_by_heading",
+       "Slamming and green water per heading and speed: events per hour weighted over the sea states",
+       "SELECT c.heading_deg, c.speed_mps, h.response AS criterion, "
+       "sum(c.probability * h.value) / sum(c.probability) AS per_hour_mc, "
+       "sum(c.probability * hs.value) / sum(c.probability) AS per_hour_spectral, "
+       "sum(c.probability) AS probability_cells FROM condition_results h JOIN conditions c USING (condition_id) "
+       "LEFT JOIN condition_results hs ON hs.condition_id = h.condition_id AND hs.response = h.response AND "
+       "hs.quantity = 'spectral_events_per_hour' WHERE h.quantity = 'events_per_hour' "
+       "GROUP BY c.heading_deg, c.speed_mps, h.response ORDER BY c.heading_deg, c.speed_mps, h.response"},
+      {"events_long_term",
+       "Slamming and green water long term over the scatter diagram x headings x speeds (bootstrap standard error "
+       "and 95 % interval)",
+       "SELECT m.response AS criterion, m.value AS per_hour_mc, m.standard_error AS per_hour_se, m.lo AS "
+       "per_hour_lo, m.hi AS per_hour_hi, ms.value AS per_hour_spectral, p.value AS per_cycle_mc, "
+       "p.standard_error AS per_cycle_se, ps.value AS per_cycle_spectral, m.skipped_probability FROM "
+       "long_term_results m "
+       "LEFT JOIN long_term_results ms ON ms.response = m.response AND ms.quantity = 'spectral_events_per_hour' "
+       "LEFT JOIN long_term_results p ON p.response = m.response AND p.quantity = 'probability_per_cycle' "
+       "LEFT JOIN long_term_results ps ON ps.response = m.response AND ps.quantity = "
+       "'spectral_probability_per_cycle' WHERE m.quantity = 'events_per_hour' ORDER BY m.response"},
       {"long_term", "Long-term results (bootstrap standard error and 95 % interval)",
        "SELECT response, quantity, argument, value, standard_error, lo, hi, skipped_probability FROM "
-       "long_term_results ORDER BY response, quantity, argument"},
+       "long_term_results WHERE response NOT LIKE 'criterion%' ORDER BY response, quantity, argument"},
       {"operability_limits", "Limiting Hs per heading, speed and period column",
        "SELECT heading_deg, speed_mps, period, limiting_hs, bounded FROM operability_limits "
        "ORDER BY heading_deg, speed_mps, period"},
