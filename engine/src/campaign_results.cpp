@@ -547,7 +547,22 @@ class ResultsBuilder {
 }  // namespace
 
 void compute_results(db::CampaignStore& store, const CampaignSpec& spec) {
-  ResultsBuilder(store.connection(), spec).run(store);
+  // The step reads each table once in key order: a page cache of 512 KiB (SQLite's default is 2000 KiB per
+  // connection) serves it, and bounds what the step's own connection holds; restored afterwards.
+  auto& con = store.connection();
+  struct CacheSize {
+    db::Connection& con;
+    std::int64_t previous;
+    ~CacheSize() {
+      try {
+        con.exec("PRAGMA cache_size = " + std::to_string(previous));
+      } catch (const Error&) {
+        // a failed PRAGMA leaves the smaller cache: only slower
+      }
+    }
+  } cache{con, con.scalar_int("PRAGMA cache_size").value_or(-2000)};
+  con.exec("PRAGMA cache_size = -512");
+  ResultsBuilder(con, spec).run(store);
 }
 
 }  // namespace seaway::engine

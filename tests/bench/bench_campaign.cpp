@@ -10,6 +10,7 @@
 //
 //   bench_campaign [merchant [N=6]]
 //   bench_campaign sphere [realizations_for_timing=240] [duration_s=600]
+//   bench_campaign memory      (the peak RSS at 100 and at 10 000 realizations only)
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -155,6 +156,27 @@ int merchant(std::int64_t shards) {
   return 0;
 }
 
+// Flat memory (issue 7 "Benchmark"): peak RSS of the sphere campaign with short (60 s) realizations at 102 and at
+// 10 002 realizations (2 threads), each in its own child process: the runner alone (results off), then the
+// runner with the results step, which streams the database condition by condition (docs/campaigns.md "Memory
+// of the results step"). What may still grow is bounded: each SQLite connection's page cache (2000 KiB by
+// default; the writer's and the results' connection) fills as the database outgrows it, and the results
+// step holds the statistics and peaks of one condition (3334 realizations here).
+void flat_memory() {
+  const auto [rss100, small] = in_child([&] { return run(34, 60.0, 2, "rss100", false); });
+  const auto [rss10k, large] = in_child([&] { return run(3334, 60.0, 2, "rss10000", false); });
+  std::printf("peak RSS, runner: %.1f MB at %lld realizations, %.1f MB at %lld realizations (ratio %.2f, +%.1f MB)\n",
+              rss100, small.realizations, rss10k, large.realizations, rss10k / rss100, rss10k - rss100);
+  const auto [rss100r, small_r] = in_child([&] { return run(34, 60.0, 2, "rss100r"); });
+  const auto [rss10kr, large_r] = in_child([&] { return run(3334, 60.0, 2, "rss10000r"); });
+  std::printf(
+      "peak RSS, runner + results: %.1f MB at %lld realizations, %.1f MB at %lld realizations (ratio %.2f, +%.1f "
+      "MB)\n",
+      rss100r, small_r.realizations, rss10kr, large_r.realizations, rss10kr / rss100r, rss10kr - rss100r);
+  std::printf("results step on top of the runner: %.1f MB at %lld, %.1f MB at %lld realizations\n", rss100r - rss100,
+              small_r.realizations, rss10kr - rss10k, large_r.realizations);
+}
+
 int sphere(int timing, double duration) {
   std::printf("campaign benchmark: WAMIT sphere heave (3 outputs), %d realizations of %g s, dt 0.05 s\n", timing,
               duration);
@@ -169,17 +191,7 @@ int sphere(int timing, double duration) {
   std::printf("realizations simulated at the same time, at most: %d (1 thread), %d (2 threads)\n", one.peak_parallel,
               two.peak_parallel);
   std::printf("db size per realization: %.1f kB\n", one.db_bytes / double(one.realizations) / 1024.0);
-  // Flat memory: peak RSS of short (60 s) realizations at 100 and at 10 000 (2 threads).
-  // The runner alone (results off), then with the result tables, which hold every realization's statistics
-  // and peaks for the bootstrap and so grow with the count.
-  const auto [rss100, small] = in_child([&] { return run(34, 60.0, 2, "rss100", false); });
-  const auto [rss10k, large] = in_child([&] { return run(3334, 60.0, 2, "rss10000", false); });
-  std::printf("peak RSS, runner: %.1f MB at %lld realizations, %.1f MB at %lld realizations (ratio %.2f)\n", rss100,
-              small.realizations, rss10k, large.realizations, rss10k / rss100);
-  const auto [rss100r, small_r] = in_child([&] { return run(34, 60.0, 2, "rss100r"); });
-  const auto [rss10kr, large_r] = in_child([&] { return run(3334, 60.0, 2, "rss10000r"); });
-  std::printf("peak RSS, runner + results: %.1f MB at %lld realizations, %.1f MB at %lld realizations (ratio %.2f)\n",
-              rss100r, small_r.realizations, rss10kr, large_r.realizations, rss10kr / rss100r);
+  flat_memory();
   std::printf("peak RSS of the timing runs: %.1f MB (1 thread), %.1f MB (2 threads)\n", rss1, rss2);
   std::filesystem::remove_all(dir);
   return 0;
@@ -192,6 +204,11 @@ int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "merchant";
   if (mode == "sphere") return sphere(argc > 2 ? std::atoi(argv[2]) : 240, argc > 3 ? std::atof(argv[3]) : 600.0);
   if (mode == "merchant") return merchant(argc > 2 ? std::atoll(argv[2]) : 6);
-  std::fprintf(stderr, "usage: bench_campaign [merchant [N]] | sphere [realizations [duration_s]]\n");
+  if (mode == "memory") {
+    flat_memory();
+    std::filesystem::remove_all(dir);
+    return 0;
+  }
+  std::fprintf(stderr, "usage: bench_campaign [merchant [N]] | sphere [realizations [duration_s]] | memory\n");
   return 2;
 }
