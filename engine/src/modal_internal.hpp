@@ -226,10 +226,15 @@ inline ClippedSection clip_convex(const ClipPolygon& poly, const Eigen::Vector2d
   }
   if (!poly.convex) {
     // A non-convex section may have more than one kept run: check that entry..exit is the only one.
+    // Counted range by range (branch-free loops): kept vertices outside the run, dry ones inside it.
     std::size_t wrong = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const bool in_run = entry <= exit ? (i >= entry && i <= exit) : (i >= entry || i <= exit);
-      wrong += static_cast<std::size_t>((dist(i) <= 0) != in_run);
+    auto count = [&](std::size_t from, std::size_t to, bool in_run) {
+      for (std::size_t i = from; i < to; ++i) wrong += static_cast<std::size_t>((dist(i) <= 0) != in_run);
+    };
+    if (entry <= exit) {
+      count(0, entry, false), count(entry, exit + 1, true), count(exit + 1, n, false);
+    } else {
+      count(0, exit + 1, true), count(exit + 1, entry, false), count(entry, n, true);
     }
     if (wrong != 0) return clip_scan(poly, normal, level);
   }

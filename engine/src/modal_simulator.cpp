@@ -48,8 +48,10 @@ std::string cut_suffix(double x) {
 // at zero frequency; the twin leaves it out too (docs/time_domain.md "Forward-speed terms").
 // Inputs: η̇ (0..5), η (6..11), ∫η dt (12..17, kept for that term; no kernel reads it now); outputs the six
 // generalised forces (global) and the five loads per cut (loads), the station sums done on the taps.
+// `combined` is `global` followed by `loads` with their outputs moved up by 6: one engine for both, so the
+// input blocks are transformed once (the per-output sums are the same as with two engines, term by term).
 struct KernelData {
-  std::vector<kernels::ConvolutionKernel> global, loads;
+  std::vector<kernels::ConvolutionKernel> global, loads, combined;
 };
 
 constexpr std::size_t kInputs = 18;
@@ -122,15 +124,35 @@ KernelData assemble_kernels(const ModalSections& s, const std::vector<StationKer
     }
     return kernels;
   };
-  return {pack(global), pack(loads)};
+  KernelData out{pack(global), pack(loads), {}};
+  out.combined = out.global;
+  for (auto kernel : out.loads) {
+    kernel.output += 6;
+    out.combined.push_back(std::move(kernel));
+  }
+  return out;
 }
 
 }  // namespace
+
+// The transfer-function table of a long-crested sea (see run()): node m at ω = lo + m·step, every wave
+// quantity of wave_transfer() per node. It depends on the heading, lo, the node count and --linear only, so
+// the realizations of one condition (same frequency grid, other phases) share it.
+using WaveTable = std::vector<std::vector<Complex>>;
+struct WaveTableKey {
+  double heading = 0, lo = 0;
+  std::size_t nodes = 0;
+  bool linear = false;
+  bool operator==(const WaveTableKey&) const = default;
+};
 
 struct ModalSimulator::Cache {
   std::mutex mutex;
   std::map<double, std::shared_ptr<const KernelData>> kernels;
   std::vector<ClipPolygon> polygons;  // closed full sections per station
+  // The last kWaveTables tables built, oldest first.
+  static constexpr std::size_t kWaveTables = 8;
+  std::vector<std::pair<WaveTableKey, std::shared_ptr<const WaveTable>>> wave_tables;
 };
 
 // The wave inputs of one run before the ramp, sampled every `step` from t = 0: dt/2 (regular waves, exact)
@@ -186,7 +208,7 @@ std::vector<Complex> wave_transfer(const ModalSections& s, double omega, double 
 }
 
 // x(t) at a stage time t = j dt/2 (see ModalSimulator::Wave).
-double sample(const std::vector<double>& x, std::size_t j, bool midpoints) {
+[[gnu::always_inline]] inline double sample(const std::vector<double>& x, std::size_t j, bool midpoints) {
   if (x.empty()) return 0.0;
   if (!midpoints) return j < x.size() ? x[j] : 0.0;
   const std::size_t n = j / 2;
@@ -207,7 +229,8 @@ class ModalDynamics final : public DynamicModel {
  public:
   ModalDynamics(const ModalSections& s, double speed, bool linear, const std::vector<ClipPolygon>& polygons,
                 const std::vector<std::vector<double>>& global, const std::vector<std::vector<double>>& zeta,
-                const std::vector<std::vector<double>>& slope, double half_step, bool midpoints, double ramp)
+                const std::vector<std::vector<double>>& slope, double half_step, bool midpoints, double ramp,
+                std::size_t memory_outputs)
       : s_(s),
         speed_(speed),
         linear_(linear),
@@ -220,6 +243,7 @@ class ModalDynamics final : public DynamicModel {
         ramp_(ramp),
         inverse_mass_((s.mass() + s.added_mass_infinite()).inverse()),
         restraint_(s.restraint_stiffness(speed)),
+        memory_outputs_(memory_outputs),
         d_(s.stations().size()) {
     build_linear_matrix();
     recorded_.assign(s.stations().size(), {0.0, 0.0, 0.0});
@@ -228,7 +252,8 @@ class ModalDynamics final : public DynamicModel {
 
   [[nodiscard]] std::size_t state_size() const override { return 18; }
   [[nodiscard]] std::size_t memory_inputs() const override { return kInputs; }
-  [[nodiscard]] std::size_t memory_outputs() const override { return 6; }
+  // The six generalised memory forces, then (when the loads are convolved in the same engine) the loads'.
+  [[nodiscard]] std::size_t memory_outputs() const override { return memory_outputs_; }
   void memory_input(std::span<const double> state, std::span<double> input) const override {
     for (std::size_t i = 0; i < 6; ++i) input[i] = state[6 + i], input[6 + i] = state[i], input[12 + i] = state[12 + i];
   }
@@ -310,7 +335,8 @@ class ModalDynamics final : public DynamicModel {
   // η̈ at t: the linear station sums by the matrix, the clipped hydrostatics per station (nonlinear).
   void evaluate(double t, std::span<const double> state, std::span<const double> memory,
                 Eigen::Matrix<double, 6, 1>& acc) const {
-    const auto start = Clock::now();
+    const bool timed = timed_;
+    const auto start = timed ? Clock::now() : Clock::time_point{};
     const Eigen::Map<const Eigen::Matrix<double, 12, 1>> x12(state.data());
     const Eigen::Map<const Eigen::Matrix<double, 6, 1>> eta(state.data()), vel(state.data() + 6);
     const double r = ramp_factor(t, ramp_);
@@ -327,7 +353,7 @@ class ModalDynamics final : public DynamicModel {
         const double w = st[k].weight;
         force(2) += w * c[0], force(3) += w * c[1], force(4) += w * (c[2] - st[k].x * c[0]);
       }
-      hydro_seconds_ += seconds_since(start);
+      if (timed) hydro_seconds_ += seconds_since(start);
     }
     for (std::size_t i = 0; i < 6; ++i) {
       force(Eigen::Index(i)) += r * sample(global_[i], j, midpoints_) + (memory.empty() ? 0.0 : memory[i]);
@@ -335,7 +361,7 @@ class ModalDynamics final : public DynamicModel {
     force -= restraint_ * eta + s_.restraint_damping() * vel;
     acc = inverse_mass_ * force;
     if (record_) recorded_acc_ = acc, have_record_ = true, record_ = false;
-    derivative_seconds_ += seconds_since(start);
+    if (timed) derivative_seconds_ += seconds_since(start);
   }
 
   // The first evaluate() after record_ = true (the stepper's stage 1 at t_n with the state and memory of
@@ -362,7 +388,10 @@ class ModalDynamics final : public DynamicModel {
     return d_;
   }
 
+  // The split of the time, measured on the steps with timed_ set (every kTimingStride-th step of integrate(): the clock
+  // reads of every stage would cost about 0.03 s per hour).
   mutable double hydro_seconds_ = 0, derivative_seconds_ = 0;
+  bool timed_ = false;
 
  private:
   const ModalSections& s_;
@@ -377,14 +406,43 @@ class ModalDynamics final : public DynamicModel {
   double ramp_;
   Eigen::Matrix<double, 6, 6> inverse_mass_;
   Matrix6d restraint_;
+  std::size_t memory_outputs_;
   Eigen::Matrix<double, 6, 12> linear_matrix_ = Eigen::Matrix<double, 6, 12>::Zero();
   mutable std::vector<Density<double>> d_;
   mutable std::vector<modal_detail::ClipHint> hints_;  // per station: where the next clip's search starts
 };
 
+// Per-thread buffers reused from run to run: the synthesis FFT plan and arrays, the coefficient arrays and
+// the series of the last run (each about T/dt doubles), so a run allocates and page-faults nothing large.
 class ModalWorkspace final : public SimulatorWorkspace {
  public:
   ModalTimings timings;
+  std::unique_ptr<spectra::Synthesizer> synthesizer;
+  spectra::SynthesisGrid synthesizer_grid;
+  std::vector<std::vector<Complex>> coefficients;
+  std::vector<std::vector<double>> spare_series;
+
+  spectra::Synthesizer& synthesizer_for(const spectra::SynthesisGrid& grid) {
+    const auto& g = synthesizer_grid;
+    if (!synthesizer || g.dt != grid.dt || g.repeat_period != grid.repeat_period || g.fft_length != grid.fft_length ||
+        g.samples != grid.samples) {
+      synthesizer = std::make_unique<spectra::Synthesizer>(grid);
+      synthesizer_grid = grid;
+    }
+    return *synthesizer;
+  }
+  std::vector<double> take_series() {
+    std::vector<double> out;
+    if (!spare_series.empty()) out = std::move(spare_series.back()), spare_series.pop_back();
+    out.clear();
+    return out;
+  }
+  void give_back(std::vector<std::vector<double>>& series) {
+    for (auto& x : series) {
+      if (x.capacity() != 0) spare_series.push_back(std::move(x));
+    }
+    series.clear();
+  }
 };
 
 }  // namespace
@@ -566,6 +624,7 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
                                      std::span<const std::string> outputs, SimulatorWorkspace& workspace) const {
   check(settings, outputs);
   const auto start = Clock::now();
+  auto& ws = dynamic_cast<ModalWorkspace&>(workspace);
   Wave wave;
   const bool linear = settings.linear;
   const bool want_surface = !linear || std::any_of(outputs.begin(), outputs.end(), [](const std::string& name) {
@@ -583,7 +642,9 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
   const auto elevation = spectra::wave_coefficients(encounter, spectra::WaveQuantity::elevation, {});
   const std::size_t n = sections_.stations().size(), nl = 5 * sections_.cuts().size();
   const std::size_t quantities = 6 + nl + (want_surface ? 2 * n : 0);
-  std::vector<std::vector<Complex>> c(quantities, std::vector<Complex>(elevation.size()));
+  auto& c = ws.coefficients;
+  c.resize(quantities);
+  for (auto& cq : c) cq.resize(elevation.size());
   // Long-crested seas with many components: the transfer functions are tabulated on a uniform ω grid of
   // step 0.004 rad/s and interpolated linearly (the phase e^{−ikx cos β} moves by ≤ 0.06 rad per step at
   // ω = 1 rad/s over a 120 m hull: interpolation error ≤ 0.05 %); otherwise evaluated per component.
@@ -595,10 +656,26 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
   const double lo = comps.empty() ? 0.0 : comps.front().wave.omega, hi = comps.empty() ? 0.0 : comps.back().wave.omega;
   const auto nodes = static_cast<std::size_t>(std::ceil((hi - lo) / table_step)) + 2;
   if (one_heading && 2 * nodes < comps.size()) {
-    std::vector<std::vector<Complex>> table(nodes);
-    for (std::size_t m = 0; m < nodes; ++m) {
-      table[m] = wave_transfer(sections_, lo + double(m) * table_step, comps.front().heading, speed_, linear, true);
+    const WaveTableKey key{comps.front().heading, lo, nodes, linear};
+    std::shared_ptr<const WaveTable> cached;
+    {
+      std::lock_guard lock(cache_->mutex);
+      for (const auto& [k, t] : cache_->wave_tables) {
+        if (k == key) cached = t;
+      }
     }
+    if (!cached) {
+      auto built = std::make_shared<WaveTable>(nodes);
+      for (std::size_t m = 0; m < nodes; ++m) {
+        (*built)[m] = wave_transfer(sections_, lo + double(m) * table_step, key.heading, speed_, linear, true);
+      }
+      cached = built;
+      std::lock_guard lock(cache_->mutex);
+      auto& tables = cache_->wave_tables;
+      if (tables.size() == Cache::kWaveTables) tables.erase(tables.begin());
+      tables.emplace_back(key, cached);
+    }
+    const WaveTable& table = *cached;
     for (std::size_t i = 0; i < comps.size(); ++i) {
       const double f = (comps[i].wave.omega - lo) / table_step;
       const std::size_t m = std::min(static_cast<std::size_t>(f), nodes - 2);
@@ -613,11 +690,12 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
       for (std::size_t q = 0; q < quantities; ++q) c[q][i] = elevation[i] * h[q];
     }
   }
-  spectra::Synthesizer synthesizer(grid);
+  spectra::Synthesizer& synthesizer = ws.synthesizer_for(grid);
   // A quantity whose transfer function vanishes for every component (e.g. sway in head seas) stays empty.
   auto synth = [&](std::size_t q) {
     std::vector<double> out;
     if (std::all_of(c[q].begin(), c[q].end(), [](const Complex& v) { return v == Complex{}; })) return out;
+    out = ws.take_series();
     out.resize(grid.samples);
     synthesizer.synthesize(encounter, c[q], out);
     for (std::size_t i = out.size(); i < needed; ++i) out.push_back(out[i - grid.fft_length]);
@@ -632,7 +710,9 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
     for (std::size_t k = 0; k < n; ++k) wave.slope.push_back(synth(6 + nl + n + k));
   }
   wave.synthesis_seconds = seconds_since(start);
-  return integrate(wave, settings, outputs, workspace);
+  auto result = integrate(wave, settings, outputs, workspace);
+  for (auto* set : {&wave.global, &wave.loads, &wave.zeta, &wave.slope}) ws.give_back(*set);
+  return result;
 }
 
 SimulationResult ModalSimulator::run_regular(double amplitude, double omega, double heading,
@@ -678,17 +758,23 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
   if (names.empty()) names = default_outputs();
   std::vector<OutputSpec> specs;
   for (const auto& name : names) specs.push_back(resolve(all, name));
-  ModalDynamics model(sections_, speed_, settings.linear, cache_->polygons, wave.global, wave.zeta, wave.slope,
-                      wave.half_step, wave.midpoints, settings.ramp);
-  const std::size_t inputs = kInputs;
-  auto make = [&](const std::vector<kernels::ConvolutionKernel>& k, std::size_t outs) {
-    if (k.empty()) return MemoryConvolution();
-    if (options_.direct_sum) return MemoryConvolution(kernels::DirectConvolution(inputs, outs, k, settings.dt));
-    return MemoryConvolution(kernels::PartitionedConvolution(inputs, outs, k, settings.dt));
-  };
   const std::size_t nl = 5 * sections_.cuts().size();
-  MemoryConvolution memory = make(kd->global, 6);
-  MemoryConvolution load_memory = make(kd->loads, nl);
+  const bool need_loads = std::any_of(specs.begin(), specs.end(), [](const OutputSpec& s) { return s.load >= 0; });
+  // One engine for the global memory forces and (when a load is asked for) the loads' memory: outputs 0..5
+  // the forces, 6.. the loads. It is committed once per step with the state at t_n, which is also when the
+  // loads are reported.
+  const auto& memory_kernels = need_loads ? kd->combined : kd->global;
+  const std::size_t memory_outputs = need_loads ? 6 + nl : 6;
+  ModalDynamics model(sections_, speed_, settings.linear, cache_->polygons, wave.global, wave.zeta, wave.slope,
+                      wave.half_step, wave.midpoints, settings.ramp, memory_outputs);
+  MemoryConvolution memory;
+  if (!memory_kernels.empty()) {
+    if (options_.direct_sum) {
+      memory = MemoryConvolution(kernels::DirectConvolution(kInputs, memory_outputs, memory_kernels, settings.dt));
+    } else {
+      memory = MemoryConvolution(kernels::PartitionedConvolution(kInputs, memory_outputs, memory_kernels, settings.dt));
+    }
+  }
   RungeKutta4 stepper(model, settings.dt);
   SimulationResult result;
   result.names = names;
@@ -698,9 +784,10 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
   for (auto& s : result.series) s.reserve(steps + 1);
   std::vector<double> state(18, 0.0);
   std::copy(options_.initial.begin(), options_.initial.end(), state.begin());
-  std::vector<double> y(6, 0.0), y_loads(nl, 0.0), u(kInputs, 0.0), saved(18);
+  std::vector<double> y(memory_outputs, 0.0), u(kInputs, 0.0), saved(18), loads(nl, 0.0);
   double conv_seconds = 0;
-  const bool need_loads = std::any_of(specs.begin(), specs.end(), [](const OutputSpec& s) { return s.load >= 0; });
+  constexpr std::size_t kTimingStride = 5;  // the split is measured on every 5th step and scaled (odd: the
+  // convolution engine does its block work on steps n ≡ −1 mod 2^k, which an even stride would never sample)
   for (std::size_t n = 0;; ++n) {
     const double t = double(n) * settings.dt;
     result.end_time = t;
@@ -724,13 +811,13 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
     }
     if (result.status != RunStatus::completed) break;
     std::copy(state.begin(), state.end(), saved.begin());
-    const auto c0 = Clock::now();
+    model.timed_ = n % kTimingStride == 0;
+    const auto c0 = model.timed_ ? Clock::now() : Clock::time_point{};
     const double before = model.derivative_seconds_;
     model.record_ = true, model.have_record_ = false;
     if (n < steps) stepper.step(model, t, state, memory, y);
     model.record_ = false;
-    const double step_seconds = seconds_since(c0);
-    conv_seconds += step_seconds - (model.derivative_seconds_ - before);
+    if (model.timed_) conv_seconds += seconds_since(c0) - (model.derivative_seconds_ - before);
     // Outputs at t from the saved state.
     Eigen::Matrix<double, 6, 1> acc;
     if (n == steps && memory.active()) {
@@ -747,20 +834,13 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
     const auto& d = model.densities_with(acc);
     const double r = ramp_factor(t, settings.ramp);
     const auto j = static_cast<std::size_t>(std::llround(t / wave.half_step));
-    std::vector<double> loads(nl, 0.0);
     if (need_loads) {
-      const auto c1 = Clock::now();
-      model.memory_input(saved, u);
-      if (load_memory.active()) {
-        load_memory.evaluate(u, y_loads);
-        load_memory.commit(u);
-      }
-      conv_seconds += seconds_since(c1);
       for (std::size_t c = 0; c < sections_.cuts().size(); ++c) {
         const auto l = modal_detail::cut_loads(sections_, c, d, speed_);
         for (std::size_t q = 0; q < 5; ++q) {
           const std::size_t i = 5 * c + q;
-          loads[i] = l[q] + y_loads[i] + r * sample(wave.loads[i], j, wave.midpoints);
+          const double memory_load = memory.active() ? y[6 + i] : 0.0;
+          loads[i] = l[q] + memory_load + r * sample(wave.loads[i], j, wave.midpoints);
         }
       }
       // The still-water part (calm water at rest) is subtracted: it is reported by still_water_loads().
@@ -805,8 +885,8 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
     if (n == steps) break;
   }
   timings.synthesis = wave.synthesis_seconds;
-  timings.hydrostatics = model.hydro_seconds_;
-  timings.convolution = conv_seconds;
+  timings.hydrostatics = double(kTimingStride) * model.hydro_seconds_;
+  timings.convolution = double(kTimingStride) * conv_seconds;
   timings.total = wave.synthesis_seconds + seconds_since(start);
   return result;
 }

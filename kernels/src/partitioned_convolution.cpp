@@ -1,6 +1,7 @@
 #include "seaway/kernels/partitioned_convolution.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <stdexcept>
@@ -103,8 +104,14 @@ struct PartitionedConvolution::State {
   std::vector<PartitionLevel> levels;
   std::vector<LevelState> level_states;
   std::vector<bool> input_used, output_used;
-  std::vector<double> lag0;                      // [kernel] Δt·K[0]
-  std::vector<std::vector<double>> head_taps;    // [kernel] Δt·K[head−1−q], q = 0..head−2
+  std::vector<double> lag0;                    // [kernel] Δt·K[0]
+  std::vector<std::vector<double>> head_taps;  // [kernel] Δt·K[head−1−q], q = 0..head−2
+  // The same taps grouped by input: head_group[input] lists the kernels reading it, head_matrix[input] holds
+  // their taps row by row (row q = lag head−1−q, one column per kernel), so the head sums of one input are
+  // one vectorisable pass over its history; each kernel's sum keeps the order q = 0, 1, … of head_taps.
+  std::vector<std::vector<std::size_t>> head_group;
+  std::vector<std::vector<double>> head_matrix;
+  std::vector<double> head_sums;                 // [kernel] the head sum of the step being prepared
   std::size_t window;                            // input history ring (stored twice)
   std::vector<std::vector<double>> history;      // [input] 2·window
   std::size_t ring;                              // output overlap-add ring, power of two
@@ -162,6 +169,18 @@ void PartitionedConvolution::State::build_head() {
     for (std::size_t q = 0; q + 1 < options.head; ++q) reversed[q] = dt * tap(kernel.taps, options.head - 1 - q);
     head_taps.push_back(std::move(reversed));
   }
+  head_group.assign(inputs, {});
+  for (std::size_t k = 0; k < kernels.size(); ++k) head_group[kernels[k].input].push_back(k);
+  head_matrix.assign(inputs, {});
+  for (std::size_t input = 0; input < inputs; ++input) {
+    const auto& group = head_group[input];
+    auto& matrix = head_matrix[input];
+    matrix.assign((options.head - 1) * group.size(), 0.0);
+    for (std::size_t q = 0; q + 1 < options.head; ++q) {
+      for (std::size_t c = 0; c < group.size(); ++c) matrix[q * group.size() + c] = head_taps[group[c]][q];
+    }
+  }
+  head_sums.assign(kernels.size(), 0.0);
 }
 
 void PartitionedConvolution::State::build_level(const PartitionLevel& level) {
@@ -219,9 +238,13 @@ void PartitionedConvolution::State::add_block_output(LevelState& state, std::siz
   if (!any) return;
   state.inverse.execute(spectrum, time_out);
   count_fft(2 * block);
+  // Overlap-add of the 2B − 1 samples at steps first … first + 2B − 2 of the ring, in its two contiguous parts.
   const std::uint64_t first = block_index * block + state.level.start;
-  auto& acc = accumulator[output];
-  for (std::size_t r = 0; r + 1 < 2 * block; ++r) acc[(first + r) & (ring - 1)] += time_out[r];
+  double* acc = accumulator[output].data();
+  const std::size_t begin = static_cast<std::size_t>(first & (ring - 1)), count = 2 * block - 1;
+  const std::size_t before_wrap = std::min(count, ring - begin);
+  for (std::size_t r = 0; r < before_wrap; ++r) acc[begin + r] += time_out[r];
+  for (std::size_t r = before_wrap; r < count; ++r) acc[r - before_wrap] += time_out[r];
 }
 
 void PartitionedConvolution::State::count_fft(std::size_t n) {
@@ -249,13 +272,24 @@ void PartitionedConvolution::State::prepare_next_history() {
     accumulator[output][slot] = 0.0;
   }
   const std::size_t oldest = static_cast<std::size_t>((step - 1) % window) + window + 2 - options.head;
-  for (std::size_t k = 0; k < kernels.size(); ++k) {
-    const double* x = history[kernels[k].input].data() + oldest;
-    const auto& taps = head_taps[k];
-    double sum = 0.0;
-    for (std::size_t q = 0; q < taps.size(); ++q) sum += taps[q] * x[q];
-    next_history[kernels[k].output] += sum;
+  // sum_k = Σ_q taps_k[q] x[q] in the order q = 0, 1, …, computed for all kernels of one input at once.
+  std::array<double, 64> sums{};
+  for (std::size_t input = 0; input < inputs; ++input) {
+    const auto& group = head_group[input];
+    const double* x = history[input].data() + oldest;
+    const double* matrix = head_matrix[input].data();
+    for (std::size_t first = 0; first < group.size(); first += sums.size()) {
+      const std::size_t width = std::min(sums.size(), group.size() - first);
+      std::fill_n(sums.begin(), width, 0.0);
+      for (std::size_t q = 0; q + 1 < options.head; ++q) {
+        const double xq = x[q];
+        const double* row = matrix + q * group.size() + first;
+        for (std::size_t c = 0; c < width; ++c) sums[c] += row[c] * xq;
+      }
+      for (std::size_t c = 0; c < width; ++c) head_sums[group[first + c]] = sums[c];
+    }
   }
+  for (std::size_t k = 0; k < kernels.size(); ++k) next_history[kernels[k].output] += head_sums[k];
   counters.head_macs += kernels.size() * (options.head - 1);
   counters.flop_estimate += 2.0 * static_cast<double>(kernels.size() * (options.head - 1));
 }

@@ -60,8 +60,10 @@ int main(int argc, char** argv) {
   double duration = 3600.0;
   int realizations = 1;
   bool with_direct = true;  // --no-direct: skip the direct-sum row (for profiling the other two)
+  bool with_linear = true;  // --no-linear: skip the --linear row
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--no-direct") == 0) with_direct = false;
+    if (std::strcmp(argv[i], "--no-linear") == 0) with_linear = false;
     if (i + 1 == argc) break;
     if (std::strcmp(argv[i], "--duration") == 0) duration = std::stod(argv[i + 1]);
     if (std::strcmp(argv[i], "--realizations") == 0) realizations = std::stoi(argv[i + 1]);
@@ -96,10 +98,12 @@ int main(int argc, char** argv) {
   std::printf("construction (once per vessel and speed): %.3f s\n", construction);
   const auto nonlinear = measure(sim, sea, settings, realizations);
   print("weakly nonlinear, partitioned FFT", nonlinear);
-  settings.linear = true;
-  const auto linear = measure(sim, sea, settings, realizations);
-  print("linear, partitioned FFT", linear);
-  settings.linear = false;
+  if (with_linear) {
+    settings.linear = true;
+    const auto linear = measure(sim, sea, settings, realizations);
+    print("linear, partitioned FFT", linear);
+    settings.linear = false;
+  }
   if (!with_direct) return 0;
   const auto summed = measure(direct, sea, settings, realizations);
   print("weakly nonlinear, direct sum", summed);
