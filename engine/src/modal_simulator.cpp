@@ -763,8 +763,11 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
   // One engine for the global memory forces and (when a load is asked for) the loads' memory: outputs 0..5
   // the forces, 6.. the loads. It is committed once per step with the state at t_n, which is also when the
   // loads are reported.
-  const auto& memory_kernels = need_loads ? kd->combined : kd->global;
-  const std::size_t memory_outputs = need_loads ? 6 + nl : 6;
+  // The direct sum costs O(L) per kernel per evaluate(), so there the loads keep their own engine, evaluated
+  // once per step instead of at every stage.
+  const bool combined = need_loads && !options_.direct_sum;
+  const auto& memory_kernels = combined ? kd->combined : kd->global;
+  const std::size_t memory_outputs = combined ? 6 + nl : 6;
   ModalDynamics model(sections_, speed_, settings.linear, cache_->polygons, wave.global, wave.zeta, wave.slope,
                       wave.half_step, wave.midpoints, settings.ramp, memory_outputs);
   MemoryConvolution memory;
@@ -775,6 +778,10 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
       memory = MemoryConvolution(kernels::PartitionedConvolution(kInputs, memory_outputs, memory_kernels, settings.dt));
     }
   }
+  MemoryConvolution load_memory;
+  if (need_loads && !combined && !kd->loads.empty()) {
+    load_memory = MemoryConvolution(kernels::DirectConvolution(kInputs, nl, kd->loads, settings.dt));
+  }
   RungeKutta4 stepper(model, settings.dt);
   SimulationResult result;
   result.names = names;
@@ -784,7 +791,7 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
   for (auto& s : result.series) s.reserve(steps + 1);
   std::vector<double> state(18, 0.0);
   std::copy(options_.initial.begin(), options_.initial.end(), state.begin());
-  std::vector<double> y(memory_outputs, 0.0), u(kInputs, 0.0), saved(18), loads(nl, 0.0);
+  std::vector<double> y(memory_outputs, 0.0), u(kInputs, 0.0), saved(18), loads(nl, 0.0), y_loads(nl, 0.0);
   double conv_seconds = 0;
   constexpr std::size_t kTimingStride = 5;  // the split is measured on every 5th step and scaled (odd: the
   // convolution engine does its block work on steps n ≡ −1 mod 2^k, which an even stride would never sample)
@@ -835,12 +842,20 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
     const double r = ramp_factor(t, settings.ramp);
     const auto j = static_cast<std::size_t>(std::llround(t / wave.half_step));
     if (need_loads) {
+      if (load_memory.active()) {
+        const auto c1 = model.timed_ ? Clock::now() : Clock::time_point{};
+        model.memory_input(saved, u);
+        load_memory.evaluate(u, y_loads);
+        load_memory.commit(u);
+        if (model.timed_) conv_seconds += seconds_since(c1);
+      } else if (combined && memory.active()) {
+        std::copy_n(y.begin() + 6, nl, y_loads.begin());
+      }
       for (std::size_t c = 0; c < sections_.cuts().size(); ++c) {
         const auto l = modal_detail::cut_loads(sections_, c, d, speed_);
         for (std::size_t q = 0; q < 5; ++q) {
           const std::size_t i = 5 * c + q;
-          const double memory_load = memory.active() ? y[6 + i] : 0.0;
-          loads[i] = l[q] + memory_load + r * sample(wave.loads[i], j, wave.midpoints);
+          loads[i] = l[q] + y_loads[i] + r * sample(wave.loads[i], j, wave.midpoints);
         }
       }
       // The still-water part (calm water at rest) is subtracted: it is reported by still_water_loads().

@@ -192,7 +192,11 @@ void PartitionedConvolution::State::build_level(const PartitionLevel& level) {
     for (std::size_t slot = 0; slot < level.count; ++slot) state.input_spectra[input].emplace_back(block + 1);
   }
   for (const auto& kernel : kernels) {
-    const std::size_t covered = kernel.taps.size() > level.start ? kernel.taps.size() - level.start : 0;
+    // Trailing zero taps (a kernel padded to a common length) need no partitions: a zero partition spectrum
+    // would add exact zeros.
+    std::size_t support = kernel.taps.size();
+    while (support > 0 && kernel.taps[support - 1] == 0.0) --support;
+    const std::size_t covered = support > level.start ? support - level.start : 0;
     const std::size_t parts = std::min(level.count, (covered + block - 1) / block);
     std::vector<double> spectra(2 * parts * (block + 1), 0.0);
     for (std::size_t part = 0; part < parts; ++part) {

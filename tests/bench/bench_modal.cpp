@@ -35,6 +35,12 @@ Figures measure(const engine::ModalSimulator& sim, const engine::SeaCase& sea, e
   auto workspace = sim.make_workspace();
   const std::vector<std::string> outputs = sim.default_outputs();
   sim.check(settings, outputs);  // kernels for this dt, outside the timing (built once per campaign)
+  // One realization outside the timing: it builds the per-condition transfer-function table (shared by
+  // every realization of a condition) and the workspace's buffers, as the first realization of a campaign.
+  const auto first = std::chrono::steady_clock::now();
+  (void)sim.run(sea, settings, outputs, *workspace);
+  std::printf("  first realization (builds the per-condition table and buffers): wall %.3f s\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - first).count());
   Figures sum;
   for (int r = 0; r < realizations; ++r) {
     const std::clock_t c0 = std::clock();
