@@ -178,6 +178,16 @@ ModalSections::ModalSections(const Vessel& vessel, const ModalOptions& options)
     }
     b44_linear_ = vessel.spec.roll_linear * 2.0 * std::sqrt((i44 + a44) * c44);
     b44_quadratic_ = vessel.spec.roll_quadratic * (i44 + a44);
+    if (const auto* ikeda = strip_.ikeda()) {
+      // Ikeda's components at the roll natural frequency, the reference amplitude and the vessel file's speed
+      // (docs/strip_theory.md "Viscous roll damping": the time-domain B1 φ̇ + B2 |φ̇| φ̇).
+      const auto t = ikeda
+                         ->components(std::sqrt(c44 / (i44 + a44)), ikeda->parameters().reference_amplitude,
+                                      vessel.spec.speed.value_or(0.0))
+                         .total();
+      b44_linear_ += t.linear;
+      b44_quadratic_ += t.quadratic;
+    }
   }
   // Soft restraints: k = (M + A∞)(2π/T)², b = 2 ζ √(k (M + A∞)).
   const Matrix6d inertia = mass_ + mu_total_;

@@ -1,6 +1,7 @@
 #include "seaway/engine/strip_theory.hpp"
 
 #include <Eigen/Dense>
+#include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -78,6 +79,8 @@ StripModel::StripModel(const Vessel& vessel, const StripOptions& options)
   const auto hydro = compute_hydrostatics(vessel.hull, vessel.mass.kg);
   mass_ = mass_matrix_of(vessel.mass);
   restoring_ = restoring_of(hydro, vessel.mass, rho_, g_);
+  if (vessel.spec.roll_model == RollDampingModel::ikeda) ikeda_ = std::make_shared<const IkedaRollDamping>(vessel);
+  wave_amplitude_ = options.wave_amplitude;
   surge_added_mass_ = options.surge_added_mass_fraction * vessel.mass.mass;
 }
 
@@ -282,8 +285,12 @@ double StripModel::viscous_roll_damping(const StripCoefficients& c, double roll_
   const double inertia = mass_(roll, roll) + c.added_mass(roll, roll);
   const double c44 = restoring_(roll, roll);
   const double critical = c44 > 0.0 ? 2.0 * std::sqrt(inertia * c44) : 0.0;
-  return roll_linear_ * critical +
-         8.0 / (3.0 * std::numbers::pi) * std::abs(c.omega_e) * roll_amplitude * roll_quadratic_ * inertia;
+  const double amplitude = wave_amplitude_ * roll_amplitude;
+  const double fractions = roll_linear_ * critical +
+                           8.0 / (3.0 * std::numbers::pi) * std::abs(c.omega_e) * amplitude * roll_quadratic_ * inertia;
+  if (!ikeda_) return fractions;
+  const double w = std::abs(c.omega_e);
+  return fractions + ikeda_->components(w, amplitude, c.speed).total().equivalent(w, amplitude);
 }
 
 StripResponse StripModel::response(double omega, double beta, double speed) const {
@@ -303,6 +310,30 @@ StripResponse StripModel::response(double omega, double beta, double speed) cons
   out.excitation = excitation(secs, omega, beta, speed);
   const Matrix6d inertia = mass_ + out.coefficients.added_mass;
   double roll_amplitude = 0.0;
+  if (ikeda_) {
+    // |X4| per unit amplitude with the viscous damping linearised at roll RAO amplitude a [rad/m]; the
+    // equivalent damping grows with a, so |X4(a)| − a falls from |X4(0)| > 0 and has one root in [0, |X4(0)|].
+    auto solve = [&](double a) {
+      Matrix6d damping = out.coefficients.damping;
+      damping(roll, roll) += viscous_roll_damping(out.coefficients, a);
+      const Matrix6cd system =
+          (-we * we * inertia + restoring_).cast<Complex>() + Complex(0.0, we) * damping.cast<Complex>();
+      out.rao = system.partialPivLu().solve(out.excitation);
+      return std::abs(out.rao(roll));
+    };
+    const double free = solve(0.0);
+    auto excess = [&](double a) { return solve(a) - a; };
+    const double at_free = excess(free);
+    if (free > 0.0 && std::isfinite(free) && at_free < 0.0) {
+      std::uintmax_t iterations = 100;
+      const auto root = boost::math::tools::toms748_solve(excess, 0.0, free, free, at_free,
+                                                          boost::math::tools::eps_tolerance<double>(40), iterations);
+      solve(0.5 * (root.first + root.second));
+    } else {
+      solve(free);
+    }
+    return out;
+  }
   for (int iteration = 0; iteration < 50; ++iteration) {
     Matrix6d damping = out.coefficients.damping;
     damping(roll, roll) += viscous_roll_damping(out.coefficients, roll_amplitude);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <numbers>
 
 #include "seaway/engine/gdf_mesh.hpp"
 #include "seaway/engine/hydrostatics.hpp"
@@ -31,7 +32,7 @@ VesselKey key(std::string table, std::string name, std::string unit, std::string
 
 const std::vector<std::string>& string_keys(const std::string& table) {
   static const std::map<std::string, std::vector<std::string>> keys{
-      {"hull", {"type", "file"}}, {"mass", {"weights"}}, {"loading", {}},  {"roll_damping", {}},
+      {"hull", {"type", "file"}}, {"mass", {"weights"}}, {"loading", {}},  {"roll_damping", {"model"}},
       {"loads", {"cuts"}},        {"environment", {}},   {"operation", {}}};
   return keys.at(table);
 }
@@ -144,6 +145,45 @@ void read_hull(const toml::table& root, const std::map<std::string, double>& val
     }
     const auto base = std::filesystem::path(spec.file).parent_path();
     spec.offsets_file = std::filesystem::path(file).is_absolute() ? file : (base / file).string();
+  }
+}
+
+/// [roll_damping] model and the Ikeda inputs (docs/strip_theory.md "Viscous roll damping"): the Ikeda keys need
+/// model = "ikeda", and bilge keels need both a breadth and a length.
+void read_roll_damping(const toml::table& root, const std::map<std::string, double>& values, VesselSpec& spec) {
+  const std::string allowed = "\"fractions\", \"ikeda\"";
+  const std::string model = string_value(root, "roll_damping", "model", spec.file, allowed);
+  auto location = [&](const std::string& name) {
+    const auto node = root["roll_damping"][name];
+    return node ? where_of(spec.file, node.node()->source()) : InputLocation{spec.file, 0, 0};
+  };
+  if (model == "ikeda") {
+    spec.roll_model = RollDampingModel::ikeda;
+  } else if (!model.empty() && model != "fractions") {
+    throw InputError(location("model"), "roll_damping.model", "\"" + model + "\"", "unknown model", allowed);
+  }
+  auto& p = spec.ikeda;
+  for (auto [name, field] :
+       {std::pair{"viscosity", &p.viscosity}, std::pair{"bilge_keel_breadth", &p.bilge_keel_breadth},
+        std::pair{"bilge_keel_length", &p.bilge_keel_length}, std::pair{"bilge_keel_centre", &p.bilge_keel_centre},
+        std::pair{"bilge_keel_angle", &p.bilge_keel_angle}}) {
+    *field = get_or_default(values, "roll_damping", name);
+  }
+  p.bilge_radius = get(values, "roll_damping.bilge_radius");
+  p.reference_amplitude = get_or_default(values, "roll_damping", "reference_amplitude") * std::numbers::pi / 180.0;
+  for (const char* name : {"viscosity", "bilge_keel_breadth", "bilge_keel_length", "bilge_keel_centre",
+                           "bilge_keel_angle", "bilge_radius", "reference_amplitude"}) {
+    const std::string full = std::string("roll_damping.") + name;
+    if (spec.roll_model != RollDampingModel::ikeda && get(values, full)) {
+      throw InputError(location(name), full, format_value(*get(values, full)),
+                       "an Ikeda input with model = \"fractions\"", "model = \"ikeda\" in [roll_damping]");
+    }
+  }
+  if ((p.bilge_keel_breadth > 0.0) != (p.bilge_keel_length > 0.0)) {
+    const std::string name = p.bilge_keel_breadth > 0.0 ? "bilge_keel_breadth" : "bilge_keel_length";
+    const std::string other = p.bilge_keel_breadth > 0.0 ? "bilge_keel_length" : "bilge_keel_breadth";
+    throw InputError(location(name), "roll_damping." + name, format_value(*get(values, "roll_damping." + name)),
+                     "bilge keels need both a breadth and a length", "roll_damping." + other + " > 0 m as well");
   }
 }
 
@@ -294,6 +334,18 @@ const std::vector<VesselKey>& vessel_keys() {
       key("roll_damping", "linear", "-", "linear roll damping, fraction of critical", 0.0, 0, true, 1),
       key("roll_damping", "quadratic", "-", "quadratic roll damping coefficient (amplitude-based linearisation)", 0.0,
           0, true, 10),
+      key("roll_damping", "viscosity", "m^2/s", "ikeda: kinematic viscosity of the water", 1.19e-6, 0, false, 1e-3),
+      key("roll_damping", "bilge_keel_breadth", "m", "ikeda: breadth of each of the two bilge keels (0: none)", 0.0, 0,
+          true),
+      key("roll_damping", "bilge_keel_length", "m", "ikeda: length of the bilge keels", 0.0, 0, true),
+      key("roll_damping", "bilge_keel_centre", "m", "ikeda: x of the bilge keels' middle, forward of midship", 0.0,
+          -inf, false),
+      key("roll_damping", "bilge_keel_angle", "deg",
+          "ikeda: keel root where the hull normal points this far below horizontal", 45.0, 0, false, 90),
+      key("roll_damping", "bilge_radius", "m", "ikeda: bilge radius (default: from each station's area)", std::nullopt,
+          0, false),
+      key("roll_damping", "reference_amplitude", "deg",
+          "ikeda: roll amplitude of the time-domain linear/quadratic split", 10.0, 0, false, 60),
       key("environment", "rho", "kg/m^3", "water density", 1025.0, 0, false),
       key("environment", "g", "m/s^2", "gravity", 9.80665, 0, false),
       key("operation", "speed", "m/s", "forward speed", std::nullopt, -inf, false),
@@ -340,6 +392,7 @@ VesselSpec read_vessel_file(const std::string& path) {
   spec.kzz = get(values, "mass.kzz");
   spec.roll_linear = get_or_default(values, "roll_damping", "linear");
   spec.roll_quadratic = get_or_default(values, "roll_damping", "quadratic");
+  read_roll_damping(root, values, spec);
   spec.rho = get_or_default(values, "environment", "rho");
   spec.g = get_or_default(values, "environment", "g");
   spec.speed = get(values, "operation.speed");

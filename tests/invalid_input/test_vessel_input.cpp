@@ -66,4 +66,44 @@ TEST(VesselInput, WeightBlockOutsideTheHull) {
                             "stations)\n");
 }
 
+// [roll_damping] model and the Ikeda inputs (docs/hull_and_hydrostatics.md, docs/strip_theory.md).
+TEST(VesselInput, RollDampingUnknownModel) {
+  const auto path = write_temp_file("roll_model.toml", hull + "[mass]\nkg = 5.0\n[roll_damping]\nmodel = \"ikda\"\n");
+  const auto result = run_cli("hydrostatics " + path);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.err, "seaway: error: " + path +
+                            ":7: roll_damping.model = \"ikda\": unknown model; allowed: \"fractions\", \"ikeda\"\n");
+}
+
+TEST(VesselInput, RollDampingIkedaKeyWithFractions) {
+  const auto path =
+      write_temp_file("roll_ikeda_key.toml", hull + "[mass]\nkg = 5.0\n[roll_damping]\nbilge_keel_breadth = 0.4\n");
+  const auto result = run_cli("hydrostatics " + path);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.err, "seaway: error: " + path +
+                            ":7: roll_damping.bilge_keel_breadth = 0.4: an Ikeda input with model = \"fractions\"; "
+                            "allowed: model = \"ikeda\" in [roll_damping]\n");
+}
+
+TEST(VesselInput, RollDampingBilgeKeelWithoutLength) {
+  const auto path =
+      write_temp_file("roll_keel_length.toml",
+                      hull + "[mass]\nkg = 5.0\n[roll_damping]\nmodel = \"ikeda\"\nbilge_keel_breadth = 0.4\n");
+  const auto result = run_cli("hydrostatics " + path);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.err, "seaway: error: " + path +
+                            ":8: roll_damping.bilge_keel_breadth = 0.4: bilge keels need both a breadth and a length; "
+                            "allowed: roll_damping.bilge_keel_length > 0 m as well\n");
+}
+
+TEST(VesselInput, RollDampingBilgeKeelAngleOutOfRange) {
+  const auto path = write_temp_file(
+      "roll_keel_angle.toml", hull + "[mass]\nkg = 5.0\n[roll_damping]\nmodel = \"ikeda\"\nbilge_keel_angle = 95\n");
+  const auto result = run_cli("hydrostatics " + path);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.err, "seaway: error: " + path +
+                            ":8: roll_damping.bilge_keel_angle = 95: out of range; allowed: 0 < bilge_keel_angle <= 90 "
+                            "deg\n");
+}
+
 }  // namespace

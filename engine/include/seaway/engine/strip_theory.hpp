@@ -14,9 +14,11 @@
 #include <Eigen/Core>
 #include <array>
 #include <complex>
+#include <memory>
 #include <vector>
 
 #include "seaway/engine/frank_close_fit.hpp"
+#include "seaway/engine/ikeda_roll_damping.hpp"
 #include "seaway/engine/vessel_file.hpp"
 
 namespace seaway::engine {
@@ -31,6 +33,9 @@ struct StripOptions {
   /// Add the STF transom terms (Salvesen, Tuck & Faltinsen 1970, the end terms with the aft section's a^A, b^A at
   /// x_A, the aftmost station) to A and B at forward speed. Zero for a pointed stern (dry aft station).
   bool transom_terms = false;
+  /// Wave amplitude ζa [m] at which the amplitude-dependent viscous roll damping is linearised (the roll
+  /// amplitude is ζa |X4|); the RAOs stay per unit amplitude. 1 m unless set.
+  double wave_amplitude = 1.0;
 };
 
 /// Added mass and damping of the whole ship, modes 1..6 as indices 0..5 (SI: kg, kg·m, kg·m²; per s).
@@ -83,8 +88,9 @@ class StripModel {
   /// The response to a unit-amplitude wave of frequency ω [rad/s] from heading β [rad] at speed U [m/s].
   /// For ω_e < 0 (waves overtaking the ship) the Hermitian continuation is used (sections at |ω_e|,
   /// potentials conjugated), so x(t) = Re{X e^{iω_e t}} stays the convention; at ω_e = 0 the RAO is NaN.
-  /// Viscous roll damping: B44 += 2 ζ1 √((M44 + A44) C44) + (8/3π) ω_e |X4| ζ2 (M44 + A44), the quadratic
-  /// part linearised on the roll amplitude at unit wave amplitude (iterated to 1e-8).
+  /// Viscous roll damping: B44 += viscous_roll_damping(), linearised on the roll amplitude ζa |X4| at the
+  /// options' wave amplitude ζa: for fractions by fixed-point iteration to 1e-8, for Ikeda's components by a
+  /// TOMS 748 root of |X4(φa)| ζa = φa.
   [[nodiscard]] StripResponse response(double omega, double beta, double speed) const;
 
   /// Mass matrix about the origin of DESIGN §3 [kg, kg·m, kg·m²].
@@ -97,8 +103,13 @@ class StripModel {
   [[nodiscard]] const std::vector<int>& solver_of_station() const { return solver_of_station_; }
   /// Wetted contour per station (empty: dry).
   [[nodiscard]] const std::vector<SectionContour>& wetted() const { return wetted_; }
-  /// Viscous roll damping added to B44 at ω_e for roll amplitude `roll_amplitude` [rad] [N·m·s].
+  /// Viscous roll damping added to B44 at ω_e for the roll RAO amplitude `roll_amplitude` [rad/m] (roll amplitude
+  /// φa = ζa · roll_amplitude at the options' wave amplitude ζa) [N·m·s]: 2 ζ1 √((M44 + A44) C44) +
+  /// (8/3π) |ω_e| φa ζ2 (M44 + A44) from the fractions, plus with model = "ikeda" Ikeda's components at
+  /// (|ω_e|, φa, U) (ikeda_roll_damping.hpp; the wave part is the radiation damping already in B).
   [[nodiscard]] double viscous_roll_damping(const StripCoefficients& c, double roll_amplitude) const;
+  /// Ikeda's method for this vessel (model = "ikeda"), or null.
+  [[nodiscard]] const IkedaRollDamping* ikeda() const { return ikeda_.get(); }
   /// Water density [kg/m³] and gravity [m/s²].
   [[nodiscard]] double rho() const { return rho_; }
   [[nodiscard]] double g() const { return g_; }
@@ -113,6 +124,8 @@ class StripModel {
   Matrix6d restoring_ = Matrix6d::Zero();
   double rho_ = 1025.0, g_ = 9.80665;
   double roll_linear_ = 0.0, roll_quadratic_ = 0.0;
+  std::shared_ptr<const IkedaRollDamping> ikeda_;  // model = "ikeda"
+  double wave_amplitude_ = 1.0;
   std::vector<int> solver_of_station_;  // index into solvers_, −1 for a dry station
   std::vector<SectionContour> wetted_;  // wetted contour per station (empty: dry)
   double surge_added_mass_ = 0.0;

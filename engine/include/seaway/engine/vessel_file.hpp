@@ -43,6 +43,21 @@ struct WeightItem {
   int line = 0;         ///< line in the vessel file, for messages
 };
 
+/// Which viscous roll damping model the [roll_damping] table selects (`model = "fractions"` or `"ikeda"`).
+enum class RollDampingModel { fractions, ikeda };
+
+/// The [roll_damping] inputs of Ikeda's component method (engine/include/seaway/engine/ikeda_roll_damping.hpp,
+/// docs/strip_theory.md "Viscous roll damping"). The bilge keels are a pair, one on each bilge.
+struct IkedaParameters {
+  double viscosity = 1.19e-6;          ///< kinematic viscosity ν of the water [m²/s]
+  double bilge_keel_breadth = 0.0;     ///< b_BK, the keel's depth normal to the hull [m]; 0: no bilge keels
+  double bilge_keel_length = 0.0;      ///< longitudinal extent of each keel [m]
+  double bilge_keel_centre = 0.0;      ///< x of the keel's middle, forward of midship [m]
+  double bilge_keel_angle = 45.0;      ///< root position: where the hull normal is this far below horizontal [deg]
+  std::optional<double> bilge_radius;  ///< bilge radius R for every station [m]; default from each station's area
+  double reference_amplitude = 0.17453292519943295;  ///< roll amplitude of the time-domain B1, B2 split [rad]
+};
+
 /// The vessel as written, validated, before any geometry is built. Lengths in m, masses in kg, SI.
 struct VesselSpec {
   std::string file;  ///< the vessel file, for messages and relative paths
@@ -63,11 +78,13 @@ struct VesselSpec {
   std::optional<double> kxx, kyy, kzz;  ///< [mass] radii of gyration about G [m]; defaults 0.35 B, 0.25 L, 0.25 L
   double roll_linear = 0.0;             ///< [roll_damping] linear fraction of critical [-]
   double roll_quadratic = 0.0;          ///< [roll_damping] quadratic coefficient [-]
-  std::vector<double> cuts;             ///< [loads] cut positions x [m]
-  double rho = 1025.0;                  ///< [environment] water density [kg/m³]
-  double g = 9.80665;                   ///< [environment] gravity [m/s²]
-  std::optional<double> speed;          ///< [operation] speed [m/s] (given in knots as speed_knots)
-  std::vector<WeightItem> weights;      ///< [mass] weights: the longitudinal weight table (empty: the default)
+  RollDampingModel roll_model = RollDampingModel::fractions;  ///< [roll_damping] model
+  IkedaParameters ikeda;                                      ///< [roll_damping] Ikeda inputs (model = "ikeda")
+  std::vector<double> cuts;                                   ///< [loads] cut positions x [m]
+  double rho = 1025.0;                                        ///< [environment] water density [kg/m³]
+  double g = 9.80665;                                         ///< [environment] gravity [m/s²]
+  std::optional<double> speed;      ///< [operation] speed [m/s] (given in knots as speed_knots)
+  std::vector<WeightItem> weights;  ///< [mass] weights: the longitudinal weight table (empty: the default)
 };
 
 /// Reads and validates a vessel file. Throws InputError "<file>:<line>: <table>.<key> = <value>: <problem>;
