@@ -262,9 +262,9 @@ TEST(IkedaRollDamping, BilgeKeelsVanishWithoutBreadthAndMatchTheRegression) {
 TEST(IkedaRollDamping, TotalForTheMerchantShipIsAFewPercentOfCritical) {
   // examples/merchant_lewis.toml with bilge keels 36 m × 0.4 m, φa = 10° at the roll natural frequency. At zero
   // speed the viscous total against [KMI09]'s regression of Ikeda's method (friction by the same Kato formula,
-  // eddy and bilge keels by the regression): within 30 % (measured 0.83); at the service speed (15 kn, Fn 0.22)
-  // the lift term makes it grow, and the total equivalent fraction (with the strip theory's wave damping) stays
-  // in the few-% range Ikeda's method gives for cargo ships ([H81] §5, [KMI09]).
+  // eddy and bilge keels by the regression): within 30 % (measured 0.83). The bounds on the equivalent fraction
+  // (with the strip theory's wave damping) are the "a few % of critical" (1-6 % at rest, below 15 % at
+  // speed); at the service speed (15 kn, Fn 0.22) the lift term makes it grow.
   const auto vessel = engine::build_vessel(merchant_spec());
   const engine::IkedaRollDamping ikeda(vessel);
   const engine::StripModel strip(vessel, {});
