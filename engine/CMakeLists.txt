@@ -32,6 +32,7 @@ target_sources(seaway_engine PRIVATE
   src/campaign_references.cpp
   src/campaign_results.cpp
   src/campaign_simulators.cpp
+  src/modal_sections_cache.cpp
 )
 target_link_libraries(seaway_engine PUBLIC seaway::db PRIVATE TBB::tbb)
 target_link_libraries(seaway_engine PRIVATE TBB::tbb)

@@ -37,8 +37,8 @@ void run_check(const CheckArgs& args, Context& ctx) {
           << shortest(spec.duration) << " s each)\n";
   const int threads =
       args.threads > 0 ? args.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (!spec.vessel_file.empty()) {
-    (void)engine::read_vessel_file(spec.resolve(spec.vessel_file));  // the vessel file must parse
+  if (spec.wamit.empty()) {
+    (void)engine::campaign_vessel_spec(spec);  // the vessel file must parse
     try {
       const double seconds = engine::estimate_run_time(spec, plan, threads);
       ctx.out << "estimated run time: " << shortest(std::round(seconds * 10) / 10) << " s on " << threads

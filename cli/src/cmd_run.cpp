@@ -59,6 +59,7 @@ void run_run(const RunArgs& args, Context& ctx) {
   options.code_version = SEAWAY_VERSION_STRING;
   if (!(args.max_db_mb >= 0)) throw InputError({}, "--max-db-mb", format_value(args.max_db_mb), "negative", ">= 0 MB (0: no quota)");
   options.max_db_mb = args.max_db_mb;
+  options.log = &ctx.log;
   const auto summary = engine::run_campaign(spec, plan, options, std::cerr);
   ctx.out << "seaway run: " << summary.ran << " realizations run in " << shortest(std::round(summary.seconds * 10) / 10)
           << " s; database " << options.db_path << ": " << summary.done << " done, " << summary.failed << " failed, "

@@ -32,6 +32,7 @@ void create_schema(Connection& connection, const CampaignRow& campaign) {
   row.bind(1, campaign.name).bind(2, campaign.input_text).bind(3, campaign.input_hash).bind(4, campaign.code_version);
   row.bind(5, static_cast<std::int64_t>(campaign.seed)).bind(6, utc_now(connection)).step();
   connection.exec(detail::schema_v2);
+  connection.exec(detail::schema_v3);
   transaction.commit();
 }
 
@@ -100,9 +101,10 @@ CampaignStore::CampaignStore(const std::string& path, const CampaignRow& campaig
     create_schema(*connection_, campaign);
     return;
   }
-  if (version == 1) {
+  if (version == 1 || version == 2) {
     Transaction transaction(*connection_);
-    connection_->exec(detail::schema_v2);
+    if (version == 1) connection_->exec(detail::schema_v2);
+    connection_->exec(detail::schema_v3);
     transaction.commit();
   }
   if (version > schema_version) {
@@ -197,6 +199,36 @@ void CampaignStore::write(const std::vector<RealizationRecord>& batch) {
     }
   }
   transaction.commit();
+}
+
+void CampaignStore::write_hydro_cache(const HydroCacheRow& row) {
+  Transaction transaction(*connection_);
+  auto statement = connection_->prepare(
+      "INSERT OR REPLACE INTO hydro_cache (input_hash, kind, key_text, format_version, checksum, payload, "
+      "wall_time_s, created_utc) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
+  statement.bind(1, row.input_hash).bind(2, row.kind).bind(3, row.key_text).bind(4, row.format_version);
+  statement.bind(5, row.checksum).bind(6, row.payload).bind(7, row.wall_time_s).bind(8, utc_now(*connection_)).step();
+  transaction.commit();
+}
+
+std::vector<HydroCacheRow> read_hydro_cache(const std::string& path) {
+  std::vector<HydroCacheRow> out;
+  if (!std::filesystem::exists(path)) return out;
+  try {
+    Connection connection(path, OpenMode::read_only);
+    if (schema_version_of(connection) < 3) return out;
+    auto statement = connection.prepare(
+        "SELECT input_hash, kind, key_text, format_version, checksum, payload, wall_time_s FROM hydro_cache "
+        "ORDER BY input_hash");
+    while (statement.step()) {
+      out.push_back({statement.column_text(0), statement.column_text(1), statement.column_text(2),
+                     statement.column_int(3), statement.column_text(4), statement.column_blob(5),
+                     statement.column_double(6)});
+    }
+  } catch (const StorageError&) {
+    return {};  // not a readable campaign database: nothing cached
+  }
+  return out;
 }
 
 CampaignRow CampaignStore::campaign() const {

@@ -155,3 +155,25 @@ UPDATE meta SET value = '2' WHERE key = 'schema_version';
 )sql";
 
 }  // namespace seaway::db::detail
+
+namespace seaway::db::detail {
+
+// Version 3 gives the hydrodynamic cache its final layout (docs/db_schema.md): the key in full, the payload's
+// format version and checksum, and the build's wall time. Versions 1 and 2 never wrote hydro_cache, so the
+// migration replaces the table.
+inline constexpr const char* schema_v3 = R"sql(
+DROP TABLE hydro_cache;
+CREATE TABLE hydro_cache (
+  input_hash     TEXT PRIMARY KEY,
+  kind           TEXT NOT NULL,
+  key_text       TEXT NOT NULL,
+  format_version INTEGER NOT NULL,
+  checksum       TEXT NOT NULL,
+  payload        BLOB NOT NULL,
+  wall_time_s    REAL NOT NULL,
+  created_utc    TEXT NOT NULL
+);
+UPDATE meta SET value = '3' WHERE key = 'schema_version';
+)sql";
+
+}  // namespace seaway::db::detail

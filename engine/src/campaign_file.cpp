@@ -15,6 +15,7 @@
 #include "seaway/spectra/scatter_diagram.hpp"
 #include "seaway/spectra/spectral_moments.hpp"
 #include "seaway/spectra/spectrum_factory.hpp"
+#include "vessel_file_table.hpp"
 
 namespace seaway::engine {
 
@@ -211,10 +212,19 @@ void read_spec(const Reader& r, CampaignSpec& s) {
   r.number("vessel.rho", s.rho);
   r.number("vessel.g", s.g);
   r.number("vessel.ulen", s.ulen);
-  if (s.vessel_file.empty() == s.wamit.empty()) {
+  if (s.vessel && !s.vessel_file.empty()) {
+    throw InputError(r.where("vessel.file"), "vessel.file", "\"" + s.vessel_file + "\"",
+                     "given with inline vessel tables",
+                     "vessel.file or the inline [vessel.hull], [vessel.mass], ... tables");
+  }
+  if (s.vessel && !s.wamit.empty()) {
+    throw InputError(r.where("vessel.wamit"), "vessel.wamit", "\"" + s.wamit + "\"", "given with inline vessel tables",
+                     "vessel.wamit or the inline [vessel.hull], [vessel.mass], ... tables");
+  }
+  if (!s.vessel && s.vessel_file.empty() == s.wamit.empty()) {
     throw InputError(InputLocation{s.file, 0, 0}, "vessel", s.vessel_file.empty() ? "neither" : "both",
                      "exactly one hydrodynamic source is required",
-                     "vessel.file (vessel file) or vessel.wamit + vessel.mass_file");
+                     "vessel.file (vessel file), inline [vessel.hull], ... tables, or vessel.wamit + vessel.mass_file");
   }
   if (!s.wamit.empty() && s.mass_file.empty()) {
     throw InputError(r.where("vessel.wamit"), "vessel.mass_file", "", "required with vessel.wamit", "a body file");
@@ -348,11 +358,40 @@ void read_spec(const Reader& r, CampaignSpec& s) {
   r.number("storage.series_budget_mb", s.series_budget_mb);
 }
 
+// The inline vessel tables ([vessel.hull], [vessel.mass], … : every sub-table of [vessel]), moved out of the
+// campaign's tree with their source lines, for the vessel reader.
+toml::table take_vessel_tables(toml::table& root) {
+  toml::table out;
+  auto* vessel = root["vessel"].as_table();
+  if (vessel == nullptr) return out;
+  std::vector<std::string> names;
+  for (auto&& [name, node] : *vessel) {
+    if (node.is_table()) names.emplace_back(name.str());
+  }
+  for (const auto& name : names) {
+    out.insert(name, std::move(*vessel->get(name)->as_table()));
+    vessel->erase(name);
+  }
+  return out;
+}
+
+// The inline vessel, read by the vessel file's reader: the campaign file and its lines in messages, a relative
+// hull.file against the campaign file's directory.
+void read_inline_vessel(const toml::table& tables, CampaignSpec& spec) {
+  spec.vessel = read_vessel_table(tables, spec.file);
+  if (const auto hull_file = tables["hull"]["file"].value<std::string>()) {
+    spec.vessel->offsets_file = spec.resolve(*hull_file);
+  }
+  std::ostringstream text;
+  text << tables;
+  spec.vessel_text = text.str();
+}
+
 }  // namespace
 
 std::string CampaignKey::allowed() const {
   if (type == "boolean") return "true, false";
-  if (type == "string" || type == "string list" || type == "table list") return description;
+  if (type == "string" || type == "string list" || type == "table list" || type == "table") return description;
   const std::string name = path.substr(path.rfind('.') == std::string::npos ? 0 : path.rfind('.') + 1);
   std::string out;
   if (min > -inf) out += format_value(min) + (min_inclusive ? " <= " : " < ");
@@ -366,6 +405,8 @@ const std::vector<CampaignKey>& campaign_keys() {
   static const std::vector<CampaignKey> keys{
       key("name", "string", "-", "\"campaign\"", "a name for reports"),
       key("vessel.file", "string", "-", "—", "vessel file (docs/hull_and_hydrostatics.md) for the strip modal model"),
+      key("vessel.<table>", "table", "-", "—",
+          "inline vessel tables instead of vessel.file: [vessel.hull], [vessel.mass], ... with the vessel file's keys"),
       key("vessel.wamit", "string", "-", "—", "WAMIT output prefix (PREFIX.1, PREFIX.3) for the global Cummins model"),
       key("vessel.mass_file", "string", "-", "—", "Cummins body file (docs/time_domain.md), required with wamit"),
       key("vessel.rho", "number", "kg/m^3", "1025", "water density of the WAMIT database", 0, false, 2000),
@@ -438,7 +479,7 @@ const std::vector<CampaignKey>& campaign_keys() {
 std::string campaign_keys_markdown() {
   std::string out = "| key | type | unit | default | allowed | description |\n|---|---|---|---|---|---|\n";
   for (const auto& k : campaign_keys()) {
-    const bool text = k.type == "string" || k.type == "string list" || k.type == "table list";
+    const bool text = k.type == "string" || k.type == "string list" || k.type == "table list" || k.type == "table";
     out += "| `" + k.path + "` | " + k.type + " | " + k.unit + " | " + k.default_text + " | " +
            (text ? std::string("—") : k.allowed()) + " | " + k.description + " |\n";
   }
@@ -459,12 +500,14 @@ CampaignSpec parse_campaign(const std::string& text, const std::string& file, co
         InputLocation{file, static_cast<int>(error.source().begin.line), static_cast<int>(error.source().begin.column)},
         "", "", std::string(error.description()), "TOML (docs/campaigns.md)");
   }
+  const auto inline_vessel = take_vessel_tables(root);
   Leaves leaves{file, {}};
   walk(leaves, root, "", "");
   CampaignSpec spec;
   spec.file = file;
   spec.dir = dir;
   spec.text = text;
+  if (!inline_vessel.empty()) read_inline_vessel(inline_vessel, spec);
   read_spec(Reader{leaves}, spec);
   return spec;
 }

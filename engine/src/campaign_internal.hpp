@@ -16,6 +16,8 @@
 
 namespace seaway::engine {
 
+class HydroCache;
+
 /// The linear spectral reference of one response in one condition (from the simulator's transfer function
 /// over the discretised sea the realizations use).
 struct SpectralReference {
@@ -24,7 +26,7 @@ struct SpectralReference {
 };
 
 struct CampaignModels {
-  CampaignModels(const CampaignSpec& spec, const CampaignPlan& plan);
+  CampaignModels(const CampaignSpec& spec, const CampaignPlan& plan, HydroCache* cache = nullptr);
   const CampaignSpec& spec;
   const CampaignPlan& plan;
   spectra::SpreadingPtr spreading;

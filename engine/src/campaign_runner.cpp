@@ -22,12 +22,13 @@
 #include "campaign_internal.hpp"
 #include "seaway/db/writer.hpp"
 #include "seaway/engine/campaign_results.hpp"
+#include "seaway/engine/hydro_cache.hpp"
 #include "seaway/kernels/error.hpp"
 #include "seaway/kernels/fatigue.hpp"
-#include "seaway/spectra/synthesis.hpp"
 #include "seaway/kernels/rainflow.hpp"
 #include "seaway/kernels/running_statistics.hpp"
 #include "seaway/spectra/realization.hpp"
+#include "seaway/spectra/synthesis.hpp"
 
 namespace seaway::engine {
 
@@ -67,6 +68,10 @@ std::string campaign_hash(const CampaignSpec& spec) {
   for (const auto& path : {spec.scatter, spec.mass_file, spec.vessel_file}) {
     if (!path.empty()) fnv(h, file_text(spec.resolve(path)));
   }
+  if (spec.wamit.empty()) {  // the hull file (offsets CSV, GDF) the vessel names
+    const auto vessel = campaign_vessel_spec(spec);
+    if (!vessel.offsets_file.empty()) fnv(h, file_text(vessel.offsets_file));
+  }
   if (!spec.wamit.empty()) {
     for (const char* ext : {".1", ".3", ".hst"}) fnv(h, file_text(spec.resolve(spec.wamit) + ext));
   }
@@ -88,10 +93,10 @@ double check_series_budget(const CampaignSpec& spec, std::int64_t realizations, 
   return mb;
 }
 
-CampaignModels::CampaignModels(const CampaignSpec& s, const CampaignPlan& p) : spec(s), plan(p) {
+CampaignModels::CampaignModels(const CampaignSpec& s, const CampaignPlan& p, HydroCache* cache) : spec(s), plan(p) {
   spreading = spectra::parse_spreading(s.spreading, "seas.spreading");
   for (const double v : s.speeds) {
-    simulators.push_back(make_campaign_simulator(s, v, s.dt));
+    simulators.push_back(make_campaign_simulator(s, v, s.dt, cache));
   }
   settings.dt = s.dt;
   settings.duration = s.duration;
@@ -264,7 +269,9 @@ RunSummary run_campaign(const CampaignSpec& spec, const CampaignPlan& plan, cons
                         std::ostream& progress_out) {
   const int threads =
       options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const CampaignModels models(spec, plan);
+  // The hydrodynamic cache of the database (read before a --force-new discards it, and kept).
+  HydroCache cache(db::read_hydro_cache(options.db_path), options.db_path, options.log);
+  const CampaignModels models(spec, plan, &cache);
   if (options.save_series) {
     const std::int64_t count = options.only ? 1 : std::int64_t(plan.conditions.size()) * spec.realizations;
     (void)check_series_budget(spec, count, models.outputs.size());
@@ -278,6 +285,7 @@ RunSummary run_campaign(const CampaignSpec& spec, const CampaignPlan& plan, cons
   auto store = std::make_unique<db::CampaignStore>(
       options.db_path, row, options.force_new ? db::OpenPolicy::force_new : db::OpenPolicy::resume);
   store->set_size_limit(options.max_db_mb);
+  cache.write_to(*store, options.force_new);
   std::vector<db::ConditionRow> conditions;
   for (const auto& c : plan.conditions) {
     conditions.push_back(

@@ -433,4 +433,9 @@ ModalResponse ModalSections::response(double omega, double beta, double speed, b
   return out;
 }
 
+ModalSections::ModalSections(const Vessel& vessel, const ModalOptions& options, Restore)
+    : vessel_(vessel),
+      options_(options),
+      strip_(vessel, StripOptions{options.panels_per_side, options.surge_added_mass_fraction}) {}
+
 }  // namespace seaway::engine

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <numbers>
 #include <sstream>
+#include <utility>
 
 #include "modal_internal.hpp"
 #include "seaway/engine/hydrostatics.hpp"
@@ -130,6 +131,7 @@ KernelData assemble_kernels(const ModalSections& s, const std::vector<StationKer
 struct ModalSimulator::Cache {
   std::mutex mutex;
   std::map<double, std::shared_ptr<const KernelData>> kernels;
+  std::map<double, std::shared_ptr<const std::vector<StationKernels>>> station;  // per dt, before assembly
   std::vector<ClipPolygon> polygons;  // closed full sections per station
 };
 
@@ -390,7 +392,11 @@ class ModalWorkspace final : public SimulatorWorkspace {
 }  // namespace
 
 ModalSimulator::ModalSimulator(const Vessel& vessel, double speed, const ModalSimulatorOptions& options)
-    : sections_(vessel, options.model), speed_(speed), options_(options), cache_(std::make_shared<Cache>()) {
+    : ModalSimulator(ModalSections(vessel, options.model), speed, options) {}
+
+ModalSimulator::ModalSimulator(ModalSections sections, double speed, const ModalSimulatorOptions& options)
+    : sections_(std::move(sections)), speed_(speed), options_(options), cache_(std::make_shared<Cache>()) {
+  const auto& vessel = sections_.vessel();
   if (!(speed >= 0.0) || !std::isfinite(speed)) {
     throw InputError({}, "--speed", format_value(speed), "out of range", "speed >= 0 m/s");
   }
@@ -491,9 +497,21 @@ void ModalSimulator::check(const RunSettings& settings, std::span<const std::str
   // Builds (and caches) the kernels: a kernel refused by the quality gate is an InputError here.
   std::lock_guard lock(cache_->mutex);
   if (!cache_->kernels.count(settings.dt)) {
-    cache_->kernels[settings.dt] =
-        std::make_shared<const KernelData>(assemble_kernels(sections_, sections_.kernels(settings.dt), speed_));
+    auto& station = cache_->station[settings.dt];
+    if (!station) station = std::make_shared<const std::vector<StationKernels>>(sections_.kernels(settings.dt));
+    cache_->kernels[settings.dt] = std::make_shared<const KernelData>(assemble_kernels(sections_, *station, speed_));
   }
+}
+
+std::shared_ptr<const std::vector<StationKernels>> ModalSimulator::station_kernels(double dt) const {
+  std::lock_guard lock(cache_->mutex);
+  const auto it = cache_->station.find(dt);
+  return it == cache_->station.end() ? nullptr : it->second;
+}
+
+void ModalSimulator::set_station_kernels(double dt, std::vector<StationKernels> kernels) {
+  std::lock_guard lock(cache_->mutex);
+  cache_->station[dt] = std::make_shared<const std::vector<StationKernels>>(std::move(kernels));
 }
 
 std::unique_ptr<SimulatorWorkspace> ModalSimulator::make_workspace() const {

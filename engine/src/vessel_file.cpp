@@ -1,12 +1,14 @@
 #include "seaway/engine/vessel_file.hpp"
 
 #include <toml++/toml.h>
+
 #include <algorithm>
 #include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <map>
+#include "vessel_file_table.hpp"
 
 #include "seaway/engine/gdf_mesh.hpp"
 #include "seaway/engine/hydrostatics.hpp"
@@ -312,6 +314,10 @@ VesselSpec read_vessel_file(const std::string& path) {
             .to_string() +
         ": " + std::string(error.description()));
   }
+  return read_vessel_table(root, path);
+}
+
+VesselSpec read_vessel_table(const toml::table& root, const std::string& path) {
   VesselSpec spec;
   spec.file = path;
   std::map<std::string, double> values;

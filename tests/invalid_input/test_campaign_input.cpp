@@ -119,4 +119,30 @@ TEST(CampaignInput, SlammingNeedsARelativeMotionAndItsThresholds) {
                                      "slamming; allowed: velocity_threshold > 0 m/s (Ochi 1964: 0.093 sqrt(g L))");
 }
 
+// An inline vessel ([vessel.hull], [vessel.mass], ...): the tables of examples/merchant_lewis.toml in a campaign.
+std::string inline_vessel_campaign(const std::string& vessel_block) {
+  return "name = \"inline\"\n" + vessel_block +
+         "[vessel.hull]\ntype = \"lewis\"\nlength = 120.0\nbreadth = 18.0\ndraft = 7.0\ndepth = 11.0\nstations = 25\n"
+         "[vessel.mass]\nkg = 7.2\n[seas]\n[[seas.states]]\nhs = 3.0\ntz = 8.0\n[simulation]\nduration = 100\n";
+}
+
+TEST(CampaignInput, UnknownKeyOfAnInlineVesselTableNamesTheCampaignLine) {
+  const auto text = replace(inline_vessel_campaign(""), "stations = 25", "stationz = 25");
+  const auto file = seaway::test::write_temp_file("inline_unknown.toml", text);
+  const auto message = file + ":" + std::to_string(line_of(text, "stationz")) +
+                       ": hull.stationz = 25: unknown key; allowed: length, breadth, draft, depth, a1, a2, alpha, cb, "
+                       "cm, cwp, lcb, stations, points, type, file";
+  expect_error("check " + file, message);
+  expect_error("run " + file + " --db " + seaway::test::temp_db("inline_unknown") + " --quiet", message);
+}
+
+TEST(CampaignInput, VesselFileAndInlineTablesTogetherAreRefused) {
+  const auto text = inline_vessel_campaign("[vessel]\nfile = \"merchant_lewis.toml\"\n");
+  const auto file = seaway::test::write_temp_file("inline_both.toml", text);
+  expect_error("check " + file,
+               file + ":" + std::to_string(line_of(text, "file = ")) +
+                   ": vessel.file = \"merchant_lewis.toml\": given with inline vessel tables; allowed: "
+                   "vessel.file or the inline [vessel.hull], [vessel.mass], ... tables");
+}
+
 }  // namespace

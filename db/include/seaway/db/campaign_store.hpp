@@ -15,7 +15,7 @@
 namespace seaway::db {
 
 /// The schema version this code writes; older versions are migrated on open, newer are refused.
-inline constexpr int schema_version = 2;
+inline constexpr int schema_version = 3;
 
 /// What to do with an existing database.
 enum class OpenPolicy {
@@ -49,6 +49,9 @@ class CampaignStore {
   /// Writes a batch in one transaction; a realization written again replaces its earlier rows.
   void write(const std::vector<RealizationRecord>& batch);
 
+  /// Stores (or replaces) an entry of the hydrodynamic cache.
+  void write_hydro_cache(const HydroCacheRow& row);
+
   /// The stored campaign row.
   [[nodiscard]] CampaignRow campaign() const;
   /// Counts by status.
@@ -63,6 +66,10 @@ class CampaignStore {
 
 /// The schema version stored in an existing database file (0 if none).
 [[nodiscard]] int stored_schema_version(const std::string& path);
+
+/// Every entry of the hydrodynamic cache of the database at `path` (read-only; none if the file does not exist
+/// or holds no readable cache, e.g. an older schema).
+[[nodiscard]] std::vector<HydroCacheRow> read_hydro_cache(const std::string& path);
 
 /// Text name of a status ("pending", "done", "failed").
 [[nodiscard]] std::string to_string(RealizationStatus status);

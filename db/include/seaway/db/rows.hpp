@@ -95,4 +95,15 @@ struct TaskKey {
   friend bool operator==(const TaskKey&, const TaskKey&) = default;
 };
 
+/// One entry of the hydrodynamic cache (hydro_cache): a blob keyed by the hash of everything it was built from.
+struct HydroCacheRow {
+  std::string input_hash;              ///< FNV-1a 64 of key_text, 16 hex digits
+  std::string kind;                    ///< what the payload holds, e.g. "modal_sections"
+  std::string key_text;                ///< the key in full (compared on read, so a hash collision is a miss)
+  std::int64_t format_version = 0;     ///< the payload's layout version
+  std::string checksum;                ///< FNV-1a 64 of the payload's body, as in the payload's trailer
+  std::vector<unsigned char> payload;  ///< the blob
+  double wall_time_s = 0;              ///< time the build took [s]
+};
+
 }  // namespace seaway::db

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "seaway/engine/vessel_file.hpp"
 #include "seaway/spectra/spectrum.hpp"
 
 namespace seaway::engine {
@@ -73,7 +74,9 @@ struct CampaignSpec {
   std::string text;  ///< the full input text
   std::string name = "campaign";
   // [vessel]
-  std::string vessel_file;  ///< vessel file (strip modal model); exclusive with wamit
+  std::string vessel_file;           ///< vessel file (strip modal model); exclusive with wamit and the inline tables
+  std::optional<VesselSpec> vessel;  ///< the inline vessel tables [vessel.hull], [vessel.mass], … as parsed
+  std::string vessel_text;           ///< those tables as TOML text (the vessel's part of the cache key)
   std::string wamit;        ///< WAMIT prefix (global Cummins model)
   std::string mass_file;    ///< body file of the Cummins model
   double rho = 1025.0, g = 9.80665, ulen = 1.0;
@@ -118,6 +121,9 @@ struct CampaignSpec {
   /// A path of the file resolved against dir.
   [[nodiscard]] std::string resolve(const std::string& path) const;
 };
+
+/// The vessel of a campaign: the inline tables, or the vessel file read (InputError from read_vessel_file()).
+[[nodiscard]] VesselSpec campaign_vessel_spec(const CampaignSpec& spec);
 
 /// Parses and validates a campaign file. Throws InputError "<file>:<line>: <key> = <value>: <problem>;
 /// allowed: <allowed>".

@@ -16,6 +16,7 @@
 #include "seaway/db/campaign_store.hpp"
 #include "seaway/engine/campaign.hpp"
 #include "seaway/engine/simulator.hpp"
+#include "seaway/kernels/log.hpp"
 #include "seaway/kernels/progress.hpp"
 
 namespace seaway::engine {
@@ -24,6 +25,12 @@ namespace seaway::engine {
 /// that chooses the hydrodynamic model (engine/src/campaign_simulators.cpp): a WAMIT database → the global
 /// Cummins model; a vessel file → the strip modal-potential model.
 [[nodiscard]] std::unique_ptr<Simulator> make_campaign_simulator(const CampaignSpec& spec, double speed, double dt);
+
+class HydroCache;
+/// The same, reading the strip modal model from `cache` when it holds it and adding it there when built
+/// (hydro_cache.hpp; the WAMIT model is read directly: its set-up is cheap). `cache` may be null.
+[[nodiscard]] std::unique_ptr<Simulator> make_campaign_simulator(const CampaignSpec& spec, double speed, double dt,
+                                                                 HydroCache* cache);
 
 /// The input hash of a campaign: FNV-1a 64 over the campaign text and the content of every file it reads.
 [[nodiscard]] std::string campaign_hash(const CampaignSpec& spec);
@@ -42,6 +49,7 @@ struct RunOptions {
   std::string code_version;   ///< stored in the campaign row
   bool results = true;        ///< compute the result tables at the end (campaign_results.hpp)
   double max_db_mb = 0;       ///< database size quota [MB] (SQLite max_page_count), 0 = none
+  kernels::Logger* log = nullptr;  ///< hydrodynamic cache messages (hits, builds, rejected entries); may be null
 };
 
 /// What a run did.

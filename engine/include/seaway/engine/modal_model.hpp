@@ -152,6 +152,11 @@ class ModalSections {
   [[nodiscard]] ModalResponse response(double omega, double beta, double speed, bool interpolated = false) const;
 
  private:
+  friend class ModalSectionsCodec;  // the hydrodynamic cache (modal_sections_cache.hpp) stores and restores the rest
+  struct Restore {};
+  /// Only the vessel, the options and the strip model (cheap); the codec fills every other member.
+  ModalSections(const Vessel& vessel, const ModalOptions& options, Restore);
+
   Vessel vessel_;
   ModalOptions options_;
   StripModel strip_;
@@ -207,6 +212,13 @@ class ModalSimulator final : public Simulator {
   /// Timings of the last run with `workspace`.
   [[nodiscard]] static ModalTimings timings(const SimulatorWorkspace& workspace);
   [[nodiscard]] const ModalSections& sections() const { return sections_; }
+
+  /// The same model from sections built or restored elsewhere (the hydrodynamic cache, modal_sections_cache.hpp).
+  ModalSimulator(ModalSections sections, double speed, const ModalSimulatorOptions& options);
+  /// The station kernels at `dt` [s] built by check() or given here, nullptr if none (thread-safe).
+  [[nodiscard]] std::shared_ptr<const std::vector<StationKernels>> station_kernels(double dt) const;
+  /// Gives the station kernels at `dt` [s] (from the cache): check() then only assembles them.
+  void set_station_kernels(double dt, std::vector<StationKernels> kernels);
 
  private:
   struct Wave;
