@@ -36,6 +36,8 @@ struct CampaignModels {
   std::map<std::string, kernels::SnCurve> curves;  // fatigue curve per response
   spectra::DiscretisationSettings discretisation;
   std::map<std::pair<std::int64_t, std::string>, SpectralReference> references;
+  HydroCache* cache = nullptr;  // the run's hydrodynamic cache (hydro_cache.hpp), or null
+  std::string model_key;        // the strip modal model's cache key ("" for the WAMIT model: not cached)
 
   [[nodiscard]] std::size_t speed_index(double speed) const;
   [[nodiscard]] db::RealizationRecord simulate(const db::TaskKey& key, SimulatorWorkspace& workspace, std::size_t speed,

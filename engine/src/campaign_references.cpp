@@ -3,11 +3,16 @@
 // directional spreading integrated by the midpoint rule, and the narrow-band and Dirlik damage from them.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
+#include <string>
 
 #include "campaign_internal.hpp"
+#include "seaway/engine/hydro_cache.hpp"
+#include "seaway/engine/modal_sections_cache.hpp"
 #include "seaway/kernels/spectral_fatigue.hpp"
 
 namespace seaway::engine {
@@ -37,6 +42,10 @@ class TransferTable {
     const auto key = std::make_pair(speed, std::llround(b * 1e9));
     auto it = tables_.find(key);
     if (it != tables_.end()) return it->second;
+    const std::string cache_key = models_.cache && !models_.model_key.empty() ? cache_key_of(speed, b) : "";
+    if (!cache_key.empty()) {
+      if (auto values = cached(cache_key)) return tables_.emplace(key, std::move(*values)).first->second;
+    }
     std::vector<std::vector<double>> values(models_.outputs.size(), std::vector<double>(points_, 0.0));
     const auto& sim = *models_.simulators[speed];
     for (std::size_t p = 0; p < points_; ++p) {
@@ -45,8 +54,19 @@ class TransferTable {
       const auto h = sim.transfer_functions(models_.outputs, omega, b);
       for (std::size_t o = 0; o < h.size(); ++o) values[o][p] = std::isfinite(std::norm(h[o])) ? std::norm(h[o]) : 0.0;
     }
+    if (!cache_key.empty()) {
+      db::HydroCacheRow row{
+          hex64(fnv1a64(cache_key)), "transfer_table", cache_key, modal_cache_format, "", encode_table(values), 0.0};
+      row.checksum = blob_checksum(row.payload);
+      models_.cache->add(std::move(row));
+      ++built_;
+    }
     return tables_.emplace(key, std::move(values)).first->second;
   }
+
+  // Tables read from the cache and built (docs/campaigns.md "Hydrodynamic cache").
+  [[nodiscard]] int read() const { return read_; }
+  [[nodiscard]] int built() const { return built_; }
 
   [[nodiscard]] double interpolate(const std::vector<double>& values, double omega) const {
     const double u = (omega - origin_) / step_;
@@ -56,7 +76,36 @@ class TransferTable {
   }
 
  private:
+  // The key of the table at (speed, β): the model's key and everything the table depends on beyond it.
+  [[nodiscard]] std::string cache_key_of(std::size_t speed, double beta) const {
+    std::string outputs;
+    for (const auto& o : models_.outputs) outputs += o + "\n";
+    char grid[160];
+    std::snprintf(grid, sizeof grid, "speed %.17g\nbeta %.17g\norigin %.17g\nstep %.17g\npoints %zu\n",
+                  models_.spec.speeds[speed], beta, origin_, step_, points_);
+    return models_.model_key + "transfer_table |H|^2\n" + grid + "outputs\n" + outputs;
+  }
+
+  // The cached table of `cache_key` if there is a usable one.
+  std::optional<std::vector<std::vector<double>>> cached(const std::string& cache_key) {
+    const auto* row = models_.cache->find(cache_key);
+    if (row == nullptr) return std::nullopt;
+    try {
+      auto values = decode_table(row->payload);
+      const bool fits = values.size() == models_.outputs.size() &&
+                        std::all_of(values.begin(), values.end(), [&](const auto& v) { return v.size() == points_; });
+      if (!fits) throw CorruptCacheError("a table of another size");
+      ++read_;
+      return values;
+    } catch (const CorruptCacheError& error) {
+      models_.cache->warning("hydro cache: entry " + row->input_hash + " in " + models_.cache->source() +
+                             " is not usable (" + error.what() + "); recomputing the transfer table");
+      return std::nullopt;
+    }
+  }
+
   const CampaignModels& models_;
+  int read_ = 0, built_ = 0;
   std::int64_t stride_ = 1;
   double step_ = 0, origin_ = 0;
   std::size_t points_ = 0;
@@ -123,6 +172,11 @@ std::map<std::pair<std::int64_t, std::string>, SpectralReference> spectral_refer
       }
       out[{c.id, name}] = r;
     }
+  }
+  if (models.cache && !models.model_key.empty()) {
+    models.cache->info("hydro cache: " + std::to_string(table.read()) +
+                       " transfer tables of the spectral references read from " + models.cache->source() + ", " +
+                       std::to_string(table.built()) + " computed");
   }
   return out;
 }

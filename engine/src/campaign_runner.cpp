@@ -93,8 +93,10 @@ double check_series_budget(const CampaignSpec& spec, std::int64_t realizations, 
   return mb;
 }
 
-CampaignModels::CampaignModels(const CampaignSpec& s, const CampaignPlan& p, HydroCache* cache) : spec(s), plan(p) {
+CampaignModels::CampaignModels(const CampaignSpec& s, const CampaignPlan& p, HydroCache* hydro_cache)
+    : spec(s), plan(p), cache(hydro_cache) {
   spreading = spectra::parse_spreading(s.spreading, "seas.spreading");
+  if (cache && s.wamit.empty()) model_key = modal_cache_key(s, campaign_vessel_spec(s), s.dt, {});
   for (const double v : s.speeds) {
     simulators.push_back(make_campaign_simulator(s, v, s.dt, cache));
   }

@@ -89,9 +89,7 @@ std::unique_ptr<Simulator> make_modal(const CampaignSpec& spec, double speed, do
   row.input_hash = hex64(fnv1a64(key));
   row.format_version = modal_cache_format;
   row.payload = ModalSectionsCodec::encode(simulator->sections(), dt, *simulator->station_kernels(dt));
-  std::uint64_t checksum = 0;
-  std::memcpy(&checksum, row.payload.data() + row.payload.size() - sizeof checksum, sizeof checksum);
-  row.checksum = hex64(checksum);
+  row.checksum = blob_checksum(row.payload);
   row.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   cache->info("hydro cache: modal model at " + format_value(speed) + " m/s built in " +
               format_value(std::round(row.wall_time_s * 100) / 100) + " s (entry " + row.input_hash + ")");

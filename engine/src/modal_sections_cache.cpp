@@ -10,6 +10,7 @@ namespace seaway::engine {
 namespace {
 
 constexpr std::array<char, 8> magic{'S', 'W', 'M', 'O', 'D', 'A', 'L', '\0'};
+constexpr std::array<char, 8> table_magic{'S', 'W', 'T', 'A', 'B', 'L', 'E', '\0'};
 constexpr std::size_t header_bytes = 8 + 4 + 4 + 8;
 
 class Writer {
@@ -159,6 +160,12 @@ std::vector<std::vector<double>> read_table(Reader& r) {
   return table;
 }
 
+// magic · format · 0 · body size · body · FNV-1a 64 of body (modal_sections_cache.hpp).
+std::vector<unsigned char> wrap(const std::array<char, 8>& kind, const std::vector<unsigned char>& body);
+
+// The body of a wrapped blob, after checking its magic, format, size and checksum.
+std::span<const unsigned char> unwrap(const std::array<char, 8>& kind, std::span<const unsigned char> blob);
+
 }  // namespace
 
 std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t hash) {
@@ -191,38 +198,12 @@ std::vector<unsigned char> ModalSectionsCodec::encode(const ModalSections& s, do
   for (const auto& station : kernels) {
     for (const auto& entry : station.entries) write_kernel(body, entry);
   }
-  const auto& b = body.out();
-  Writer blob;
-  blob.bytes(magic.data(), magic.size());
-  const std::uint32_t format = modal_cache_format, reserved = 0;
-  blob.bytes(&format, sizeof format);
-  blob.bytes(&reserved, sizeof reserved);
-  blob.count(b.size());
-  blob.bytes(b.data(), b.size());
-  const std::uint64_t checksum = fnv1a64({reinterpret_cast<const char*>(b.data()), b.size()});
-  blob.bytes(&checksum, sizeof checksum);
-  return std::move(blob.out());
+  return wrap(magic, body.out());
 }
 
 RestoredModal ModalSectionsCodec::decode(std::span<const unsigned char> blob, const Vessel& vessel,
                                          const ModalOptions& options) {
-  if (blob.size() < header_bytes + 8 || std::memcmp(blob.data(), magic.data(), magic.size()) != 0) {
-    throw CorruptCacheError("not a modal model blob");
-  }
-  std::uint32_t format = 0;
-  std::uint64_t size = 0, checksum = 0;
-  std::memcpy(&format, blob.data() + 8, sizeof format);
-  std::memcpy(&size, blob.data() + 16, sizeof size);
-  if (format != modal_cache_format) {
-    throw CorruptCacheError("blob format " + std::to_string(format) + ", this seaway reads " +
-                            std::to_string(modal_cache_format));
-  }
-  if (size != blob.size() - header_bytes - 8) throw CorruptCacheError("blob size differs from its header");
-  const auto body = blob.subspan(header_bytes, static_cast<std::size_t>(size));
-  std::memcpy(&checksum, blob.data() + header_bytes + size, sizeof checksum);
-  if (fnv1a64({reinterpret_cast<const char*>(body.data()), body.size()}) != checksum) {
-    throw CorruptCacheError("checksum mismatch");
-  }
+  const auto body = unwrap(magic, blob);
   RestoredModal out{ModalSections(vessel, options, ModalSections::Restore{}), 0.0, {}};
   auto& s = out.sections;
   Reader r(body);
@@ -257,5 +238,63 @@ RestoredModal ModalSectionsCodec::decode(std::span<const unsigned char> blob, co
   }
   return out;
 }
+
+std::vector<unsigned char> encode_table(const std::vector<std::vector<double>>& rows) {
+  Writer body;
+  write_table(body, rows);
+  return wrap(table_magic, body.out());
+}
+
+std::vector<std::vector<double>> decode_table(std::span<const unsigned char> blob) {
+  Reader r(unwrap(table_magic, blob));
+  auto rows = read_table(r);
+  if (!r.done()) throw CorruptCacheError("bytes left after the last row");
+  return rows;
+}
+
+std::string blob_checksum(std::span<const unsigned char> blob) {
+  std::uint64_t checksum = 0;
+  if (blob.size() >= sizeof checksum)
+    std::memcpy(&checksum, blob.data() + blob.size() - sizeof checksum, sizeof checksum);
+  return hex64(checksum);
+}
+
+namespace {
+
+std::vector<unsigned char> wrap(const std::array<char, 8>& kind, const std::vector<unsigned char>& body) {
+  Writer blob;
+  blob.bytes(kind.data(), kind.size());
+  const std::uint32_t format = modal_cache_format, reserved = 0;
+  blob.bytes(&format, sizeof format);
+  blob.bytes(&reserved, sizeof reserved);
+  blob.count(body.size());
+  blob.bytes(body.data(), body.size());
+  const std::uint64_t checksum = fnv1a64({reinterpret_cast<const char*>(body.data()), body.size()});
+  blob.bytes(&checksum, sizeof checksum);
+  return std::move(blob.out());
+}
+
+std::span<const unsigned char> unwrap(const std::array<char, 8>& kind, std::span<const unsigned char> blob) {
+  if (blob.size() < header_bytes + 8 || std::memcmp(blob.data(), kind.data(), kind.size()) != 0) {
+    throw CorruptCacheError(std::string("not a blob of kind ") + kind.data());
+  }
+  std::uint32_t format = 0;
+  std::uint64_t size = 0, checksum = 0;
+  std::memcpy(&format, blob.data() + 8, sizeof format);
+  std::memcpy(&size, blob.data() + 16, sizeof size);
+  if (format != modal_cache_format) {
+    throw CorruptCacheError("blob format " + std::to_string(format) + ", this seaway reads " +
+                            std::to_string(modal_cache_format));
+  }
+  if (size != blob.size() - header_bytes - 8) throw CorruptCacheError("blob size differs from its header");
+  const auto body = blob.subspan(header_bytes, static_cast<std::size_t>(size));
+  std::memcpy(&checksum, blob.data() + header_bytes + size, sizeof checksum);
+  if (fnv1a64({reinterpret_cast<const char*>(body.data()), body.size()}) != checksum) {
+    throw CorruptCacheError("checksum mismatch");
+  }
+  return body;
+}
+
+}  // namespace
 
 }  // namespace seaway::engine

@@ -74,6 +74,13 @@ bool contains(const std::string& text, const std::string& needle) {
   return text.find(needle) != std::string::npos;
 }
 
+// The cache entries of `kind` in the database at `db`.
+std::vector<seaway::db::HydroCacheRow> entries(const std::string& db, const std::string& kind = "modal_sections") {
+  auto rows = seaway::db::read_hydro_cache(db);
+  std::erase_if(rows, [&](const auto& row) { return row.kind != kind; });
+  return rows;
+}
+
 // The fresh run every test compares with: the campaign of merchant_lewis.toml by path, built from scratch.
 class CampaignCache : public ::testing::Test {
  protected:
@@ -102,12 +109,45 @@ std::string* CampaignCache::file_ = nullptr;
 std::string* CampaignCache::fresh_ = nullptr;
 
 TEST_F(CampaignCache, TheFreshRunStoresOneEntryWithItsKeyAndChecksum) {
-  EXPECT_EQ(sql_int(*fresh_, "SELECT count(*) FROM hydro_cache"), 1);
+  EXPECT_EQ(sql_int(*fresh_, "SELECT count(*) FROM hydro_cache"), 3);
+  // The transfer tables of the spectral references: one per (speed, heading) of the long-crested sea.
+  EXPECT_EQ(entries(*fresh_, "transfer_table").size(), 2u);
   EXPECT_EQ(sql_int(*fresh_, "SELECT count(*) FROM hydro_cache WHERE kind = 'modal_sections' AND format_version = " +
                                  std::to_string(seaway::engine::modal_cache_format) +
                                  " AND length(payload) > 100000 AND length(checksum) = 16 AND wall_time_s > 0"),
             1);
   EXPECT_EQ(sql_int(*fresh_, "SELECT value FROM meta WHERE key = 'schema_version'"), 3);
+}
+
+TEST_F(CampaignCache, TheStoredBlobRestoresEveryNumberItWasBuiltFrom) {
+  using seaway::engine::CorruptCacheError;
+  using seaway::engine::ModalSectionsCodec;
+  const auto row = entries(*fresh_).front();
+  const auto spec = seaway::engine::read_campaign_file(*file_);
+  const auto vessel_spec = seaway::engine::campaign_vessel_spec(spec);
+  EXPECT_EQ(row.key_text, seaway::engine::modal_cache_key(spec, vessel_spec, spec.dt, {}));
+  const auto vessel = seaway::engine::build_vessel(vessel_spec);
+  const auto restored = ModalSectionsCodec::decode(row.payload, vessel, {});
+  EXPECT_EQ(restored.dt, spec.dt);
+  EXPECT_EQ(restored.sections.stations().size(), 25u);  // merchant_lewis.toml: stations = 25
+  // Encoding the restored model gives the stored bytes again: nothing is lost or recomputed differently.
+  EXPECT_TRUE(ModalSectionsCodec::encode(restored.sections, restored.dt, restored.kernels) == row.payload);
+  auto truncated = row.payload;
+  truncated.resize(truncated.size() - 9);
+  EXPECT_THROW((void)ModalSectionsCodec::decode(truncated, vessel, {}), CorruptCacheError);
+  auto other_format = row.payload;
+  other_format[8] = 7;
+  try {
+    (void)ModalSectionsCodec::decode(other_format, vessel, {});
+    ADD_FAILURE() << "a blob of format 7 was read";
+  } catch (const CorruptCacheError& error) {
+    EXPECT_STREQ(error.what(), "blob format 7, this seaway reads 1");
+  }
+  // A blob of another vessel (fewer stations) does not fit.
+  auto coarse_spec = vessel_spec;
+  coarse_spec.stations = 21;
+  EXPECT_THROW((void)ModalSectionsCodec::decode(row.payload, seaway::engine::build_vessel(coarse_spec), {}),
+               CorruptCacheError);
 }
 
 TEST_F(CampaignCache, ARunFromTheCacheGivesEveryRowOfTheFreshBuild) {
@@ -118,37 +158,48 @@ TEST_F(CampaignCache, ARunFromTheCacheGivesEveryRowOfTheFreshBuild) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.err, "hydro cache: modal model at 7.72 m/s read from " + cached)) << r.err;
   EXPECT_FALSE(contains(r.err, "m/s built in")) << r.err;
+  EXPECT_TRUE(contains(r.err, "2 transfer tables of the spectral references read from " + cached + ", 0 computed"))
+      << r.err;
   EXPECT_NE(r.out.find("4 realizations run"), std::string::npos) << r.out;
   expect_same_rows(*fresh_, cached);
   // A replay of one realization on the fresh database (from its cache) rewrites the same rows.
   const auto replay = run_info("run " + *file_ + " --db " + cached + " --only 1:1");
   ASSERT_EQ(replay.exit_code, 0) << replay.output;
-  EXPECT_TRUE(contains(replay.err, "read from")) << replay.err;
+  EXPECT_TRUE(contains(replay.err, "m/s read from")) << replay.err;
   expect_same_rows(*fresh_, cached);
 }
 
 TEST_F(CampaignCache, ACorruptBlobIsRefusedByItsChecksumAndRebuilt) {
   const auto path = copy_of_fresh("cache_corrupt");
+  std::string corrupt_table;  // the input_hash of the transfer table corrupted
   {
     seaway::db::Connection con(path, seaway::db::OpenMode::read_write);
-    auto read = con.prepare("SELECT payload FROM hydro_cache");
-    ASSERT_TRUE(read.step());
-    auto blob = read.column_blob(0);
-    blob[blob.size() / 2] ^= 0x10;  // one bit of a stored number
-    auto write = con.prepare("UPDATE hydro_cache SET payload = ?1");
-    write.bind(1, blob).step();
+    for (const std::string kind : {"modal_sections", "transfer_table"}) {
+      auto read = con.prepare("SELECT input_hash, payload FROM hydro_cache WHERE kind = '" + kind + "' LIMIT 1");
+      ASSERT_TRUE(read.step());
+      auto blob = read.column_blob(1);
+      blob[blob.size() / 2] ^= 0x10;  // one bit of a stored number
+      auto write = con.prepare("UPDATE hydro_cache SET payload = ?1 WHERE input_hash = ?2");
+      write.bind(1, blob).bind(2, read.column_text(0)).step();
+      if (kind == "transfer_table") corrupt_table = read.column_text(0);
+    }
   }
   const auto r = run_info("run " + *file_ + " --db " + path + " --only 0:0");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto entry = seaway::db::read_hydro_cache(path).front().input_hash;
+  const auto entry = entries(path).front().input_hash;
   EXPECT_TRUE(contains(r.err, "seaway: warning: hydro cache: entry " + entry + " in " + path +
                                   " is not usable (checksum mismatch); rebuilding the modal model\n"))
       << r.err;
   EXPECT_TRUE(contains(r.err, "m/s built in")) << r.err;
+  EXPECT_TRUE(contains(r.err, "seaway: warning: hydro cache: entry " + corrupt_table + " in " + path +
+                                  " is not usable (checksum mismatch); recomputing the transfer table\n"))
+      << r.err;
+  EXPECT_TRUE(contains(r.err, "1 transfer tables of the spectral references read from " + path + ", 1 computed"))
+      << r.err;
   // The rebuilt entry replaced the corrupt one, and the replayed realization is that of the fresh build.
   expect_same_rows(*fresh_, path);
   const auto again = run_info("run " + *file_ + " --db " + path + " --only 0:0");
-  EXPECT_TRUE(contains(again.err, "read from")) << again.err;
+  EXPECT_TRUE(contains(again.err, "m/s read from")) << again.err;
   EXPECT_FALSE(contains(again.err, "warning")) << again.err;
 }
 
@@ -157,15 +208,15 @@ TEST_F(CampaignCache, MergeCarriesTheCacheOfItsShards) {
   for (const auto& [db, shard] : {std::pair{s0, "0/2"}, std::pair{s1, "1/2"}}) {
     const auto r = run_info("run " + *file_ + " --db " + db + " --shard " + shard + " --force-new");
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_TRUE(contains(r.err, "read from")) << r.err;
+    EXPECT_TRUE(contains(r.err, "m/s read from")) << r.err;
   }
   const auto m = run_cli("merge " + s0 + " " + s1 + " -o " + merged);
   ASSERT_EQ(m.exit_code, 0) << m.output;
-  EXPECT_EQ(sql_int(merged, "SELECT count(*) FROM hydro_cache"), 1);
+  EXPECT_EQ(sql_int(merged, "SELECT count(*) FROM hydro_cache"), 3);
   expect_same_rows(*fresh_, merged);
   const auto replay = run_info("run " + *file_ + " --db " + merged + " --only 0:1");
   ASSERT_EQ(replay.exit_code, 0) << replay.output;
-  EXPECT_TRUE(contains(replay.err, "read from " + merged)) << replay.err;
+  EXPECT_TRUE(contains(replay.err, "m/s read from " + merged)) << replay.err;
 }
 
 TEST_F(CampaignCache, AnInlineCopyOfTheVesselFileGivesTheSameRows) {
@@ -175,7 +226,7 @@ TEST_F(CampaignCache, AnInlineCopyOfTheVesselFileGivesTheSameRows) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // The campaign row holds the other text and the cache entry another key; every result row is the same.
   expect_same_rows(*fresh_, db, {"campaign", "hydro_cache"});
-  EXPECT_NE(seaway::db::read_hydro_cache(db).front().key_text, seaway::db::read_hydro_cache(*fresh_).front().key_text);
+  EXPECT_NE(entries(db).front().key_text, entries(*fresh_).front().key_text);
 }
 
 // The flared hull of examples/parametric_roll.toml with its offsets CSV, copied to a directory of its own.
@@ -212,7 +263,7 @@ TEST(CampaignCacheKey, AChangedOffsetsFileChangesTheKeyAndTheModelIsRebuilt) {
   const auto db = temp_db("cache_offsets");
   const auto first = run_info("run " + files.campaign + " --db " + db);
   ASSERT_EQ(first.exit_code, 0) << first.output;
-  const auto before = seaway::db::read_hydro_cache(db);
+  const auto before = entries(db);
   ASSERT_EQ(before.size(), 1u);
   const auto heave_std = [&] {
     return sql_int(db,
@@ -228,8 +279,8 @@ TEST(CampaignCacheKey, AChangedOffsetsFileChangesTheKeyAndTheModelIsRebuilt) {
   const auto second = run_info("run " + files.campaign + " --db " + db + " --force-new");
   ASSERT_EQ(second.exit_code, 0) << second.output;
   EXPECT_TRUE(contains(second.err, "m/s built in")) << second.err;
-  EXPECT_FALSE(contains(second.err, "read from")) << second.err;
-  const auto after = seaway::db::read_hydro_cache(db);
+  EXPECT_FALSE(contains(second.err, "m/s read from")) << second.err;
+  const auto after = entries(db);
   ASSERT_EQ(after.size(), 2u);  // the old entry is kept, the new one added
   EXPECT_NE(heave_std(), std_before);
   // The keys differ in the hull file's line only.

@@ -63,4 +63,12 @@ class ModalSectionsCodec {
                                             const ModalOptions& options);
 };
 
+/// The blob of a table of reals (rows of equal or unequal length), e.g. the |H(ω, β)|² of a campaign's spectral
+/// references: the layout above with magic "SWTABLE\0", the body a row count then each row as a count and its reals.
+[[nodiscard]] std::vector<unsigned char> encode_table(const std::vector<std::vector<double>>& rows);
+/// The table of a blob of encode_table(); CorruptCacheError as ModalSectionsCodec::decode.
+[[nodiscard]] std::vector<std::vector<double>> decode_table(std::span<const unsigned char> blob);
+/// The checksum stored in a blob's trailer, 16 hex digits (hydro_cache.checksum).
+[[nodiscard]] std::string blob_checksum(std::span<const unsigned char> blob);
+
 }  // namespace seaway::engine
