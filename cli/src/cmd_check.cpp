@@ -1,5 +1,6 @@
 // seaway check CAMPAIGN.toml: validates a campaign without running it and prints the condition count and
 // the estimated run time (docs/campaigns.md).
+#include <filesystem>
 #include <memory>
 #include <thread>
 
@@ -15,9 +16,17 @@ namespace {
 
 struct CheckArgs {
   std::string campaign;
+  std::string db;
   int threads = 0;
   bool keys = false;
 };
+
+// The database whose hydrodynamic cache the estimate reads: --db, or the default of `seaway run` if it exists.
+std::string cache_db(const CheckArgs& args) {
+  if (!args.db.empty()) return args.db;
+  const auto path = std::filesystem::path(args.campaign).stem().string() + ".db";
+  return std::filesystem::exists(path) ? path : "";
+}
 
 void run_check(const CheckArgs& args, Context& ctx) {
   if (args.keys) {
@@ -40,7 +49,7 @@ void run_check(const CheckArgs& args, Context& ctx) {
   if (spec.wamit.empty()) {
     (void)engine::campaign_vessel_spec(spec);  // the vessel file must parse
     try {
-      const double seconds = engine::estimate_run_time(spec, plan, threads);
+      const double seconds = engine::estimate_run_time(spec, plan, threads, cache_db(args), &ctx.log);
       ctx.out << "estimated run time: " << shortest(std::round(seconds * 10) / 10) << " s on " << threads
               << " threads\n";
     } catch (const InputError& error) {
@@ -48,7 +57,7 @@ void run_check(const CheckArgs& args, Context& ctx) {
     }
     return;
   }
-  const double seconds = engine::estimate_run_time(spec, plan, threads);
+  const double seconds = engine::estimate_run_time(spec, plan, threads, cache_db(args), &ctx.log);
   ctx.out << "estimated run time: " << shortest(std::round(seconds * 10) / 10) << " s on " << threads << " threads\n";
 }
 
@@ -59,6 +68,8 @@ void add_check_command(CLI::App& app, CommandList& commands) {
   auto* cmd = app.add_subcommand("check", "Validate a campaign file; print its condition count and estimated run time");
   cmd->add_option("CAMPAIGN", args->campaign, "campaign file (TOML, docs/campaigns.md)");
   cmd->add_flag("--keys", args->keys, "print the table of campaign keys (Markdown, as in docs/campaigns.md)");
+  cmd->add_option("--db", args->db,
+                  "database whose hydrodynamic cache the estimate reads (default: CAMPAIGN's stem + .db if it exists)");
   cmd->add_option("--threads", args->threads, "threads the run time is estimated for (0: all cores)")
       ->capture_default_str();
   commands.push_back({cmd, [args](Context& ctx) { run_check(*args, ctx); }});

@@ -256,9 +256,11 @@ void CampaignModels::reduce(const Condition& c, const SimulationResult& result, 
   }
 }
 
-double estimate_run_time(const CampaignSpec& spec, const CampaignPlan& plan, int threads) {
+double estimate_run_time(const CampaignSpec& spec, const CampaignPlan& plan, int threads, const std::string& db_path,
+                         kernels::Logger* log) {
   if (plan.conditions.empty()) return 0;
-  const CampaignModels models(spec, plan);
+  HydroCache cache(db::read_hydro_cache(db_path), db_path, log);
+  const CampaignModels models(spec, plan, db_path.empty() ? nullptr : &cache);
   auto workspace = models.simulators.front()->make_workspace();
   const auto start = std::chrono::steady_clock::now();
   (void)models.simulate({0, 0}, *workspace, models.speed_index(plan.conditions.front().speed), false, "");

@@ -169,6 +169,16 @@ TEST_F(CampaignCache, ARunFromTheCacheGivesEveryRowOfTheFreshBuild) {
   expect_same_rows(*fresh_, cached);
 }
 
+TEST_F(CampaignCache, CheckReadsTheCacheOfTheDatabase) {
+  const auto r = run_info("check " + *file_ + " --db " + *fresh_);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.err, "hydro cache: modal model at 7.72 m/s read from " + *fresh_)) << r.err;
+  EXPECT_TRUE(contains(r.err, "2 transfer tables of the spectral references read from " + *fresh_ + ", 0 computed"))
+      << r.err;
+  EXPECT_TRUE(contains(r.out, "estimated run time: ")) << r.out;
+  EXPECT_EQ(sql_int(*fresh_, "SELECT count(*) FROM hydro_cache"), 3);  // check writes nothing
+}
+
 TEST_F(CampaignCache, ACorruptBlobIsRefusedByItsChecksumAndRebuilt) {
   const auto path = copy_of_fresh("cache_corrupt");
   std::string corrupt_table;  // the input_hash of the transfer table corrupted

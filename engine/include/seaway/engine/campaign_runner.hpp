@@ -62,8 +62,11 @@ struct RunSummary {
   int peak_parallel = 0;    ///< most realizations simulated at the same time
 };
 
-/// Estimated wall time of a campaign [s]: one realization of the first condition is timed.
-[[nodiscard]] double estimate_run_time(const CampaignSpec& spec, const CampaignPlan& plan, int threads);
+/// Estimated wall time of a campaign [s]: one realization of the first condition is timed. The models are read
+/// from the hydrodynamic cache of the database at `db_path` where it holds them (nothing is written; "" or a
+/// missing file: built), reported to `log` (may be null).
+[[nodiscard]] double estimate_run_time(const CampaignSpec& spec, const CampaignPlan& plan, int threads,
+                                       const std::string& db_path = "", kernels::Logger* log = nullptr);
 
 /// Saved-series size of `realizations` realizations [MB]; InputError when it exceeds storage.series_budget_mb.
 double check_series_budget(const CampaignSpec& spec, std::int64_t realizations, std::size_t outputs);
