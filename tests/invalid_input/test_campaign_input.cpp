@@ -131,7 +131,7 @@ TEST(CampaignInput, UnknownKeyOfAnInlineVesselTableNamesTheCampaignLine) {
   const auto file = seaway::test::write_temp_file("inline_unknown.toml", text);
   const auto message = file + ":" + std::to_string(line_of(text, "stationz")) +
                        ": hull.stationz = 25: unknown key; allowed: length, breadth, draft, depth, a1, a2, alpha, cb, "
-                       "cm, cwp, lcb, stations, points, type, file";
+                       "cm, cwp, lcb, stations, points, type, file, variant";
   expect_error("check " + file, message);
   expect_error("run " + file + " --db " + seaway::test::temp_db("inline_unknown") + " --quiet", message);
 }
