@@ -47,4 +47,60 @@ Eigen::Vector3d angular_acceleration(const Eigen::Matrix3d& inertia, const Eigen
   return inertia.ldlt().solve(moment - body_rate.cross(momentum));
 }
 
+namespace {
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d s;
+  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return s;
+}
+
+// dT/dt · (φ̇, θ̇, ψ̇) for T of euler_rate_to_body_rate.
+Eigen::Vector3d body_rate_drift(const EulerAngles& angles, const Eigen::Vector3d& rates) {
+  const double cf = std::cos(angles[0]), sf = std::sin(angles[0]);
+  const double ct = std::cos(angles[1]), st = std::sin(angles[1]);
+  const double fd = rates[0], td = rates[1], pd = rates[2];
+  return {-ct * td * pd, (-sf * fd) * td + (-st * sf * td + ct * cf * fd) * pd,
+          (-cf * fd) * td + (-st * cf * td - ct * sf * fd) * pd};
+}
+
+}  // namespace
+
+Eigen::Matrix3d euler_rate_to_earth_rate(const EulerAngles& angles) {
+  return rotation_matrix(angles) * euler_rate_to_body_rate(angles);
+}
+
+Eigen::Vector3d generalised_moment(const EulerAngles& angles, const Eigen::Vector3d& earth_moment) {
+  return euler_rate_to_earth_rate(angles).transpose() * earth_moment;
+}
+
+RigidBodyTerms rigid_body_terms(const RigidBodyInertia& body, const EulerAngles& angles, const RigidVector6& rates) {
+  const double m = body.mass;
+  const Eigen::Vector3d& g = body.centre;
+  const Eigen::Matrix3d rot = rotation_matrix(angles);
+  const Eigen::Matrix3d t = euler_rate_to_body_rate(angles);
+  const Eigen::Matrix3d w = rot * t;
+  const Eigen::Vector3d r = rot * g;
+  const Eigen::Matrix3d inertia_origin =
+      body.inertia + m * (g.squaredNorm() * Eigen::Matrix3d::Identity() - g * g.transpose());
+  const Eigen::Matrix3d inertia_earth = rot * inertia_origin * rot.transpose();
+  const Eigen::Matrix3d sr = skew(r);
+  RigidBodyTerms out;
+  out.mass.topLeftCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
+  out.mass.topRightCorner<3, 3>() = -m * sr * w;
+  out.mass.bottomLeftCorner<3, 3>() = m * w.transpose() * sr;
+  out.mass.bottomRightCorner<3, 3>() = t.transpose() * inertia_origin * t;
+  const Eigen::Vector3d euler = rates.tail<3>();
+  const Eigen::Vector3d omega = w * euler;
+  const Eigen::Vector3d drift = rot * body_rate_drift(angles, euler);
+  out.coriolis.head<3>() = m * (drift.cross(r) + omega.cross(omega.cross(r)));
+  out.coriolis.tail<3>() = w.transpose() * (inertia_earth * drift + omega.cross(inertia_earth * omega));
+  out.kinetic_energy = 0.5 * rates.dot(out.mass * rates);
+  return out;
+}
+
+RigidMatrix6 rigid_body_mass_matrix(const RigidBodyInertia& body, const EulerAngles& angles) {
+  return rigid_body_terms(body, angles, RigidVector6::Zero()).mass;
+}
+
 }  // namespace seaway::engine

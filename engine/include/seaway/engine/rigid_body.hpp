@@ -9,6 +9,20 @@
 /// pitch, then yaw (z-y'-x'' order): R = Rz(ψ) Ry(θ) Rx(φ), so v_earth = R v_body. Body angular velocity
 /// ω_b = (p, q, r) relates to the Euler rates by ω_b = T(φ, θ) (φ̇, θ̇, ψ̇) (Fossen 2011, eq. 2.26-2.29);
 /// the inverse is singular only at θ = ±90°.
+///
+/// Dynamics (docs/time_domain.md "Large-angle rigid-body dynamics"). Generalised coordinates
+/// q = (x, y, z, φ, θ, ψ): the earth position of the body origin and the Euler angles. The centre of mass G
+/// sits at g (body axes) from the origin. With ω_e = W q̇_a the earth angular velocity, W = R T, and
+/// r = R g, the kinetic energy ½ m |ṗ + ω_e × r|² + ½ ω_bᵀ I_G ω_b = ½ q̇ᵀ M(q) q̇ gives by Lagrange's
+/// equations (Goldstein, Classical Mechanics, §1.4; Fossen 2011 §3.3 for the Euler-angle form)
+///
+///   M(q) q̈ + c(q, q̇) = Q,   M = [[m I, −m [r×] W], [m Wᵀ[r×], Tᵀ I_O T]],   I_O = I_G + m(|g|² I − g gᵀ),
+///   c = [m(ω̇₀ × r + ω_e × (ω_e × r)); Wᵀ(I_Oe ω̇₀ + ω_e × I_Oe ω_e)],  ω̇₀ = R Ṫ q̇_a,  I_Oe = R I_O Rᵀ,
+///
+/// c = Ṁ q̇ − ½ ∂(q̇ᵀ M q̇)/∂q (the Coriolis, centripetal and gyroscopic terms). Q is the generalised force:
+/// an earth-axes force F on the origin gives Q_p = F, an earth-axes moment M about the origin gives
+/// Q_a = Wᵀ M (virtual work M·δθ_e with δθ_e = W δq_a). At q = 0, M(0) is the constant small-angle mass
+/// matrix about the origin of strip theory (mass_matrix_of in strip_theory.cpp).
 
 #include <Eigen/Core>
 
@@ -30,5 +44,37 @@ using EulerAngles = Eigen::Vector3d;
 /// I ω̇ + ω × (I ω) = m_body, returns ω̇ [rad/s²] for inertia I [kg·m²] and moment m_body [N·m].
 [[nodiscard]] Eigen::Vector3d angular_acceleration(const Eigen::Matrix3d& inertia, const Eigen::Vector3d& body_rate,
                                                    const Eigen::Vector3d& moment);
+
+/// 6-vectors and 6×6 matrices of the generalised coordinates (surge, sway, heave, roll, pitch, yaw).
+using RigidVector6 = Eigen::Matrix<double, 6, 1>;
+using RigidMatrix6 = Eigen::Matrix<double, 6, 6>;
+
+/// A rigid body's mass properties.
+struct RigidBodyInertia {
+  double mass = 0.0;                                      ///< m [kg]
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();       ///< G from the body origin, body axes [m]
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Identity();  ///< I_G about G, body axes [kg·m²]
+};
+
+/// W = R T: the earth angular velocity ω_e = W (φ̇, θ̇, ψ̇) [rad/s].
+[[nodiscard]] Eigen::Matrix3d euler_rate_to_earth_rate(const EulerAngles& angles);
+
+/// The generalised force Q_a = Wᵀ M of a moment M about the body origin in earth axes [N·m].
+[[nodiscard]] Eigen::Vector3d generalised_moment(const EulerAngles& angles, const Eigen::Vector3d& earth_moment);
+
+/// The rigid-body terms of Lagrange's equations at (q, q̇); only the angles of q enter.
+struct RigidBodyTerms {
+  RigidMatrix6 mass = RigidMatrix6::Zero();      ///< M(q) [kg, kg·m, kg·m²]
+  RigidVector6 coriolis = RigidVector6::Zero();  ///< c(q, q̇) [N, N·m]
+  double kinetic_energy = 0.0;                   ///< ½ q̇ᵀ M q̇ [J]
+};
+
+/// M(q), c(q, q̇) and the kinetic energy for the angles (roll, pitch, yaw) [rad] and the rates
+/// q̇ = (ẋ, ẏ, ż, φ̇, θ̇, ψ̇) [m/s, rad/s].
+[[nodiscard]] RigidBodyTerms rigid_body_terms(const RigidBodyInertia& body, const EulerAngles& angles,
+                                              const RigidVector6& rates);
+
+/// M(q) alone.
+[[nodiscard]] RigidMatrix6 rigid_body_mass_matrix(const RigidBodyInertia& body, const EulerAngles& angles);
 
 }  // namespace seaway::engine
