@@ -35,3 +35,4 @@ target_sources(seaway_engine PRIVATE
 )
 target_link_libraries(seaway_engine PUBLIC seaway::db PRIVATE TBB::tbb)
 target_link_libraries(seaway_engine PRIVATE TBB::tbb)
+target_sources(seaway_engine PRIVATE src/modal_submergence.cpp)

@@ -34,3 +34,4 @@ seaway_add_test(test_modal_cli LABEL analytic SOURCES test_modal_cli.cpp LIBS se
 seaway_add_test(test_modal_parametric_roll LABEL analytic SOURCES test_modal_parametric_roll.cpp LIBS seaway::engine)
 seaway_add_test(test_campaign_modal LABEL analytic SOURCES test_campaign_modal.cpp LIBS seaway::engine)
 seaway_add_test(test_modal_clip LABEL analytic SOURCES test_modal_clip.cpp LIBS seaway::engine)
+seaway_add_test(test_modal_submergence LABEL analytic SOURCES test_modal_submergence.cpp LIBS seaway::engine)

@@ -1,0 +1,46 @@
+#pragma once
+// The submergence correction β′ of the modal amplitudes (seed 000 eqs. 38a–39e; issue 5 "Modal amplitudes";
+// docs/time_domain.md "Submergence correction").
+//
+// The modal amplitude β_l of a normal velocity component v_l = β_l Ψ_l is fixed by the normal equation on the
+// instantaneous wetted surface S(t), β_l ∫_S Ψ_l² dS = ∫_S v_l Ψ_l dS (38b). The model evaluates it on the
+// mean surface S0 (38c), an O(ε²) error; seed 000 compensates it with the corrected amplitudes
+//   β′_l = β_l ∫_S Ψ_l² dS / ∫_S0 Ψ_l² dS                                   (39e),
+// i.e. β scaled by the ratio of the shape function's squared norm on the instantaneous wetted contour to
+// the one on the mean contour. In strip form, per station, Ψ = N2 = n_y (sway), N3 = n_z (heave) and
+// N4 = y n_z − z n_y (roll about the waterline centre point), n the normal into the fluid, in station (body)
+// coordinates, and the wetted contour is the part of the hull contour below the station's clip line
+// n_c·p ≤ level (the same line as the station hydrostatics clip). The deck lid of the closed section
+// carries no shape function and is not part of the contour.
+
+#include <Eigen/Core>
+
+#include <array>
+#include <vector>
+
+#include "seaway/engine/section_contour.hpp"
+
+namespace seaway::engine::modal_detail {
+
+/// ∫ N_l² dl over a part of a station contour, l = sway, heave, roll [m, m, m³].
+using ShapeNorms = std::array<double, 3>;
+
+/// One station's hull contour, prepared for the norms.
+class StationShapeNorms {
+ public:
+  /// `contour`: the half contour keel → deck (port side, y ≥ 0), mirrored to starboard.
+  explicit StationShapeNorms(const SectionContour& contour);
+  /// The norms over the part of the hull contour where normal·(y, z) ≤ level (straight crossings).
+  [[nodiscard]] ShapeNorms wetted(const Eigen::Vector2d& normal, double level) const;
+  /// The norms on the mean wetted contour (upright, z ≤ 0): wetted((0, 1), 0).
+  [[nodiscard]] const ShapeNorms& mean() const { return mean_; }
+  /// β′_l / β_l = wetted_l / mean_l (seed 000 eq. 39e); 1 for a mode whose mean norm vanishes (roll of a
+  /// circular section: N4 ≡ 0) or for a dry station.
+  [[nodiscard]] std::array<double, 3> factors(const Eigen::Vector2d& normal, double level) const;
+
+ private:
+  std::vector<Eigen::Vector2d> points_;  // starboard deck → keel → port deck (counter-clockwise, open)
+  ShapeNorms mean_{};
+};
+
+}  // namespace seaway::engine::modal_detail
