@@ -10,25 +10,44 @@
 
 namespace seaway::engine {
 
-Eigen::Matrix3d rotation_matrix(const EulerAngles& angles) {
-  const double cf = std::cos(angles[0]), sf = std::sin(angles[0]);
-  const double ct = std::cos(angles[1]), st = std::sin(angles[1]);
-  const double cp = std::cos(angles[2]), sp = std::sin(angles[2]);
+namespace {
+
+// sin and cos of the three angles, computed once.
+struct Trig {
+  double cf, sf, ct, st, cp, sp;
+  explicit Trig(const EulerAngles& a)
+      : cf(std::cos(a[0])),
+        sf(std::sin(a[0])),
+        ct(std::cos(a[1])),
+        st(std::sin(a[1])),
+        cp(std::cos(a[2])),
+        sp(std::sin(a[2])) {}
+};
+
+Eigen::Matrix3d rotation_of(const Trig& c) {
   Eigen::Matrix3d r;
-  r << cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf,  //
-      sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf,   //
-      -st, ct * sf, ct * cf;
+  r << c.cp * c.ct, c.cp * c.st * c.sf - c.sp * c.cf, c.cp * c.st * c.cf + c.sp * c.sf,  //
+      c.sp * c.ct, c.sp * c.st * c.sf + c.cp * c.cf, c.sp * c.st * c.cf - c.cp * c.sf,   //
+      -c.st, c.ct * c.sf, c.ct * c.cf;
   return r;
 }
 
-Eigen::Matrix3d euler_rate_to_body_rate(const EulerAngles& angles) {
-  const double cf = std::cos(angles[0]), sf = std::sin(angles[0]);
-  const double ct = std::cos(angles[1]), st = std::sin(angles[1]);
+Eigen::Matrix3d body_rate_map_of(const Trig& c) {
   Eigen::Matrix3d t;
-  t << 1.0, 0.0, -st,    //
-      0.0, cf, ct * sf,  //
-      0.0, -sf, ct * cf;
+  t << 1.0, 0.0, -c.st,        //
+      0.0, c.cf, c.ct * c.sf,  //
+      0.0, -c.sf, c.ct * c.cf;
   return t;
+}
+
+}  // namespace
+
+Eigen::Matrix3d rotation_matrix(const EulerAngles& angles) {
+  return rotation_of(Trig(angles));
+}
+
+Eigen::Matrix3d euler_rate_to_body_rate(const EulerAngles& angles) {
+  return body_rate_map_of(Trig(angles));
 }
 
 Eigen::Vector3d euler_rates(const EulerAngles& angles, const Eigen::Vector3d& body_rate) {
@@ -56,9 +75,8 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 }
 
 // dT/dt · (φ̇, θ̇, ψ̇) for T of euler_rate_to_body_rate.
-Eigen::Vector3d body_rate_drift(const EulerAngles& angles, const Eigen::Vector3d& rates) {
-  const double cf = std::cos(angles[0]), sf = std::sin(angles[0]);
-  const double ct = std::cos(angles[1]), st = std::sin(angles[1]);
+Eigen::Vector3d body_rate_drift(const Trig& c, const Eigen::Vector3d& rates) {
+  const double cf = c.cf, sf = c.sf, ct = c.ct, st = c.st;
   const double fd = rates[0], td = rates[1], pd = rates[2];
   return {-ct * td * pd, (-sf * fd) * td + (-st * sf * td + ct * cf * fd) * pd,
           (-cf * fd) * td + (-st * cf * td - ct * sf * fd) * pd};
@@ -77,8 +95,9 @@ Eigen::Vector3d generalised_moment(const EulerAngles& angles, const Eigen::Vecto
 RigidBodyTerms rigid_body_terms(const RigidBodyInertia& body, const EulerAngles& angles, const RigidVector6& rates) {
   const double m = body.mass;
   const Eigen::Vector3d& g = body.centre;
-  const Eigen::Matrix3d rot = rotation_matrix(angles);
-  const Eigen::Matrix3d t = euler_rate_to_body_rate(angles);
+  const Trig trig(angles);
+  const Eigen::Matrix3d rot = rotation_of(trig);
+  const Eigen::Matrix3d t = body_rate_map_of(trig);
   const Eigen::Matrix3d w = rot * t;
   const Eigen::Vector3d r = rot * g;
   const Eigen::Matrix3d inertia_origin =
@@ -92,10 +111,12 @@ RigidBodyTerms rigid_body_terms(const RigidBodyInertia& body, const EulerAngles&
   out.mass.bottomRightCorner<3, 3>() = t.transpose() * inertia_origin * t;
   const Eigen::Vector3d euler = rates.tail<3>();
   const Eigen::Vector3d omega = w * euler;
-  const Eigen::Vector3d drift = rot * body_rate_drift(angles, euler);
+  const Eigen::Vector3d drift = rot * body_rate_drift(trig, euler);
   out.coriolis.head<3>() = m * (drift.cross(r) + omega.cross(omega.cross(r)));
   out.coriolis.tail<3>() = w.transpose() * (inertia_earth * drift + omega.cross(inertia_earth * omega));
   out.kinetic_energy = 0.5 * rates.dot(out.mass * rates);
+  out.rotation = rot;
+  out.earth_rate = w;
   return out;
 }
 

@@ -64,9 +64,11 @@ struct RigidBodyInertia {
 
 /// The rigid-body terms of Lagrange's equations at (q, q̇); only the angles of q enter.
 struct RigidBodyTerms {
-  RigidMatrix6 mass = RigidMatrix6::Zero();      ///< M(q) [kg, kg·m, kg·m²]
-  RigidVector6 coriolis = RigidVector6::Zero();  ///< c(q, q̇) [N, N·m]
-  double kinetic_energy = 0.0;                   ///< ½ q̇ᵀ M q̇ [J]
+  RigidMatrix6 mass = RigidMatrix6::Zero();                  ///< M(q) [kg, kg·m, kg·m²]
+  RigidVector6 coriolis = RigidVector6::Zero();              ///< c(q, q̇) [N, N·m]
+  double kinetic_energy = 0.0;                               ///< ½ q̇ᵀ M q̇ [J]
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();    ///< R (equal to rotation_matrix())
+  Eigen::Matrix3d earth_rate = Eigen::Matrix3d::Identity();  ///< W = R T (equal to euler_rate_to_earth_rate())
 };
 
 /// M(q), c(q, q̇) and the kinetic energy for the angles (roll, pitch, yaw) [rad] and the rates
