@@ -32,9 +32,11 @@ target_sources(seaway_engine PRIVATE
   src/campaign_references.cpp
   src/campaign_results.cpp
   src/campaign_simulators.cpp
+  src/modal_sections_cache.cpp
 )
 target_link_libraries(seaway_engine PUBLIC seaway::db PRIVATE TBB::tbb)
 target_link_libraries(seaway_engine PRIVATE TBB::tbb)
 target_sources(seaway_engine PRIVATE src/modal_decay.cpp)
 target_sources(seaway_engine PRIVATE src/campaign_long_term.cpp)
+target_sources(seaway_engine PRIVATE src/ikeda_roll_damping.cpp)
 target_sources(seaway_engine PRIVATE src/modal_submergence.cpp)

@@ -16,6 +16,8 @@
 
 namespace seaway::engine {
 
+class HydroCache;
+
 /// The linear spectral reference of one response in one condition (from the simulator's transfer function
 /// over the discretised sea the realizations use).
 struct SpectralReference {
@@ -24,7 +26,7 @@ struct SpectralReference {
 };
 
 struct CampaignModels {
-  CampaignModels(const CampaignSpec& spec, const CampaignPlan& plan);
+  CampaignModels(const CampaignSpec& spec, const CampaignPlan& plan, HydroCache* cache = nullptr);
   const CampaignSpec& spec;
   const CampaignPlan& plan;
   spectra::SpreadingPtr spreading;
@@ -34,6 +36,8 @@ struct CampaignModels {
   std::map<std::string, kernels::SnCurve> curves;  // fatigue curve per response
   spectra::DiscretisationSettings discretisation;
   std::map<std::pair<std::int64_t, std::string>, SpectralReference> references;
+  HydroCache* cache = nullptr;  // the run's hydrodynamic cache (hydro_cache.hpp), or null
+  std::string model_key;        // the strip modal model's cache key ("" for the WAMIT model: not cached)
 
   [[nodiscard]] std::size_t speed_index(double speed) const;
   [[nodiscard]] db::RealizationRecord simulate(const db::TaskKey& key, SimulatorWorkspace& workspace, std::size_t speed,

@@ -36,4 +36,5 @@ seaway_add_test(test_campaign_modal LABEL analytic SOURCES test_campaign_modal.c
 seaway_add_test(test_modal_clip LABEL analytic SOURCES test_modal_clip.cpp LIBS seaway::engine)
 seaway_add_test(test_campaign_spectral_maxima LABEL analytic SOURCES test_campaign_spectral_maxima.cpp LIBS seaway::engine)
 seaway_add_test(test_campaign_events_long_term LABEL analytic SOURCES test_campaign_events_long_term.cpp LIBS seaway::engine)
+seaway_add_test(test_ikeda_roll_damping LABEL analytic SOURCES test_ikeda_roll_damping.cpp LIBS seaway::engine)
 seaway_add_test(test_modal_submergence LABEL analytic SOURCES test_modal_submergence.cpp LIBS seaway::engine)
