@@ -151,7 +151,7 @@ struct ModalSimulator::Cache {
   std::mutex mutex;
   std::map<double, std::shared_ptr<const KernelData>> kernels;
   std::map<double, std::shared_ptr<const std::vector<StationKernels>>> station;  // per dt, before assembly
-  std::vector<ClipPolygon> polygons;  // closed full sections per station
+  std::vector<ClipPolygon> polygons;                                             // closed full sections per station
   // The last kWaveTables tables built, oldest first.
   static constexpr std::size_t kWaveTables = 8;
   std::vector<std::pair<WaveTableKey, std::shared_ptr<const WaveTable>>> wave_tables;
@@ -252,7 +252,26 @@ class ModalDynamics final : public DynamicModel {
     hints_.resize(s.stations().size());
   }
 
-  [[nodiscard]] std::size_t state_size() const override { return 18; }
+  [[nodiscard]] std::size_t state_size() const override { return track_work_ ? 19 : 18; }
+
+  // Large-angle rigid-body dynamics (nonlinear model; docs/time_domain.md "Large-angle rigid-body dynamics"):
+  // (M_rb(q) + M_added) q̈ = Q − c(q, q̇), the moments mapped by Wᵀ; `track_work` adds state 18, the work of
+  // the non-conservative forces ∫ Q_nc · q̇ dt.
+  void set_dynamics(bool large_angle, bool track_work) {
+    large_angle_ = large_angle && !linear_;
+    track_work_ = track_work;
+    const auto& m = s_.vessel().mass;
+    body_.mass = m.mass;
+    body_.centre = Eigen::Vector3d(m.lcg, 0.0, m.zg);
+    body_.inertia = (m.mass * Eigen::Vector3d(m.kxx * m.kxx, m.kyy * m.kyy, m.kzz * m.kzz)).asDiagonal();
+    added_mass_ = s_.mass() + s_.added_mass_infinite() - rigid_body_mass_matrix(body_, EulerAngles::Zero());
+  }
+  // Kinetic energy ½ q̇ᵀ (M_rb(q) + M_added) q̇ [J] of the state (the exact rigid-body part at any angle).
+  [[nodiscard]] double kinetic_energy(std::span<const double> state) const {
+    const Eigen::Map<const Eigen::Matrix<double, 6, 1>> vel(state.data() + 6);
+    return rigid_body_terms(body_, EulerAngles(state[3], state[4], state[5]), vel).kinetic_energy +
+           0.5 * vel.dot(added_mass_ * vel);
+  }
   [[nodiscard]] std::size_t memory_inputs() const override { return kInputs; }
   // The six generalised memory forces, then (when the loads are convolved in the same engine) the loads'.
   [[nodiscard]] std::size_t memory_outputs() const override { return memory_outputs_; }
@@ -266,6 +285,7 @@ class ModalDynamics final : public DynamicModel {
     for (std::size_t i = 0; i < 6; ++i) {
       rates[i] = state[6 + i], rates[6 + i] = acc(Eigen::Index(i)), rates[12 + i] = state[i];
     }
+    if (track_work_) rates[18] = work_rate_;
   }
 
   // η̈ at t, with the station densities (without the memory and wave parts) left in densities().
@@ -322,6 +342,21 @@ class ModalDynamics final : public DynamicModel {
             -(centre.x() - x) * buoyancy + (gravity.x() - x) * weight};
   }
 
+  // Σ_k of the station hydrostatics (buoyancy on the clipped sections minus weight): earth-axes force and
+  // moment about the body origin.
+  Eigen::Matrix<double, 6, 1> hydrostatic_sum(double r, std::size_t j, const Eigen::Matrix<double, 6, 1>& eta,
+                                              const Eigen::Matrix3d& rot) const {
+    Eigen::Matrix<double, 6, 1> force = Eigen::Matrix<double, 6, 1>::Zero();
+    const auto& st = s_.stations();
+    for (std::size_t k = 0; k < st.size(); ++k) {
+      const auto c = hydrostatic(k, r, j, eta, rot);
+      if (record_) recorded_[k] = c;
+      const double w = st[k].weight;
+      force(2) += w * c[0], force(3) += w * c[1], force(4) += w * (c[2] - st[k].x * c[0]);
+    }
+    return force;
+  }
+
   // The generalised forces linear in the state, F = G (η, η̇): the station sums done once.
   void build_linear_matrix() {
     std::vector<double> unit(18, 0.0);
@@ -345,23 +380,47 @@ class ModalDynamics final : public DynamicModel {
     const auto j = static_cast<std::size_t>(std::llround(t / half_step_));
     Eigen::Matrix<double, 6, 1> force = linear_matrix_ * x12;
     const double b2 = linear_ ? 0.0 : s_.roll_damping_quadratic();
-    force(3) -= s_.roll_damping_linear() * vel(3) + b2 * std::abs(vel(3)) * vel(3);
+    Eigen::Matrix<double, 6, 1> conservative = Eigen::Matrix<double, 6, 1>::Zero();
+    RigidBodyTerms terms;  // M_rb(q), c(q, q̇), R and W at once (large-angle dynamics)
+    if (large_angle_) {
+      terms = rigid_body_terms(body_, EulerAngles(eta(3), eta(4), eta(5)), vel);
+      // Viscous roll damping about the body x axis against the body roll rate p = φ̇ − sin θ ψ̇ (power −D p).
+      const double p = vel(3) - std::sin(eta(4)) * vel(5);
+      force.tail<3>() -= (s_.roll_damping_linear() * p + b2 * std::abs(p) * p) * terms.rotation.col(0);
+    } else {
+      force(3) -= s_.roll_damping_linear() * vel(3) + b2 * std::abs(vel(3)) * vel(3);
+    }
     if (!linear_) {
-      const Eigen::Matrix3d rot = rotation_matrix(EulerAngles(eta(3), eta(4), eta(5)));
-      const auto& st = s_.stations();
-      for (std::size_t k = 0; k < st.size(); ++k) {
-        const auto c = hydrostatic(k, r, j, eta, rot);
-        if (record_) recorded_[k] = c;
-        const double w = st[k].weight;
-        force(2) += w * c[0], force(3) += w * c[1], force(4) += w * (c[2] - st[k].x * c[0]);
-      }
+      conservative = hydrostatic_sum(
+          r, j, eta, large_angle_ ? terms.rotation : rotation_matrix(EulerAngles(eta(3), eta(4), eta(5))));
+      force += conservative;
       if (timed) hydro_seconds_ += seconds_since(start);
     }
     for (std::size_t i = 0; i < 6; ++i) {
       force(Eigen::Index(i)) += r * sample(global_[i], j, midpoints_) + (memory.empty() ? 0.0 : memory[i]);
     }
-    force -= restraint_ * eta + s_.restraint_damping() * vel;
-    acc = inverse_mass_ * force;
+    // The restraints act on the coordinates themselves (generalised forces, conservative springs).
+    const Eigen::Matrix<double, 6, 1> restraint = restraint_ * eta + s_.restraint_damping() * vel;
+    if (!large_angle_) {
+      force -= restraint;
+      acc = inverse_mass_ * force;
+      if (track_work_) {  // the position-proportional forces (springs, linear restoring) count as conservative
+        Eigen::Matrix<double, 6, 1> nc = force - conservative + restraint_ * eta;
+        if (linear_) nc -= linear_matrix_.leftCols<6>() * eta;
+        work_rate_ = nc.dot(vel);
+      }
+    } else {
+      // The station sums are earth-axes forces and moments about the origin: Q_a = Wᵀ M (rigid_body.hpp).
+      const Eigen::Matrix3d& w = terms.earth_rate;
+      Eigen::Matrix<double, 6, 1> q;
+      q << force.head<3>(), w.transpose() * force.tail<3>();
+      acc = (terms.mass + added_mass_).llt().solve(q - restraint - terms.coriolis);
+      if (track_work_) {
+        const Eigen::Matrix<double, 6, 1> nc = force - conservative;
+        work_rate_ = nc.head<3>().dot(vel.head<3>()) + nc.tail<3>().dot(w * vel.tail<3>()) -
+                     vel.dot(s_.restraint_damping() * vel);
+      }
+    }
     if (record_) recorded_acc_ = acc, have_record_ = true, record_ = false;
     if (timed) derivative_seconds_ += seconds_since(start);
   }
@@ -396,6 +455,10 @@ class ModalDynamics final : public DynamicModel {
   bool timed_ = false;
 
  private:
+  bool large_angle_ = false, track_work_ = false;
+  RigidBodyInertia body_;
+  Eigen::Matrix<double, 6, 6> added_mass_ = Eigen::Matrix<double, 6, 6>::Zero();  // M + μ_total − M_rb(0)
+  mutable double work_rate_ = 0;
   const ModalSections& s_;
   double speed_;
   bool linear_;
@@ -485,7 +548,11 @@ struct OutputSpec {
   int load = -1;        // index into the loads (5 c + q)
   int point_kind = -1;  // 0 acc_z, 1 relmot, 2 motion_z, 3 vel_z
   double px = 0, py = 0, pz = 0;
+  int energy = -1;  // 0 kinetic_energy, 1 nonconservative_work
 };
+
+// Energy outputs, not in the default list (docs/time_domain.md "Large-angle rigid-body dynamics").
+const std::array<const char*, 2> energy_names{"kinetic_energy", "nonconservative_work"};
 
 bool parse_point(const std::string& text, int count, double* values) {
   std::istringstream in(text);
@@ -506,6 +573,12 @@ OutputSpec resolve(const std::vector<std::string>& all, const std::string& name)
     else
       spec.load = index - 6;
     return spec;
+  }
+  for (std::size_t e = 0; e < energy_names.size(); ++e) {
+    if (name == energy_names[e]) {
+      spec.energy = int(e);
+      return spec;
+    }
   }
   const auto at = name.find('@');
   if (at != std::string::npos) {
@@ -585,6 +658,7 @@ namespace {
 // One output of the twin's response r (point outputs from the rigid-body RAOs, small angles).
 Complex output_of_response(const OutputSpec& spec, const ModalResponse& r, double omega, double heading, double g) {
   if (spec.dof >= 0) return r.rao(spec.dof);
+  if (spec.energy >= 0) return Complex{};  // quadratic in the motion: no first-order part
   if (spec.load >= 0) return r.loads[std::size_t(spec.load / 5)][std::size_t(spec.load % 5)];
   // Points: z = η3 + y η4 − x η5 (small angles); relmot = ζ(x, y) − z.
   const Complex zp = r.rao(2) + spec.py * r.rao(3) - spec.px * r.rao(4);
@@ -788,6 +862,8 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
   const std::size_t memory_outputs = combined ? 6 + nl : 6;
   ModalDynamics model(sections_, speed_, settings.linear, cache_->polygons, wave.global, wave.zeta, wave.slope,
                       wave.half_step, wave.midpoints, settings.ramp, memory_outputs);
+  const bool want_energy = std::any_of(specs.begin(), specs.end(), [](const OutputSpec& s) { return s.energy >= 0; });
+  model.set_dynamics(options_.large_angle_dynamics, want_energy);
   MemoryConvolution memory;
   if (!memory_kernels.empty()) {
     if (options_.direct_sum) {
@@ -807,9 +883,9 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
   result.series.assign(names.size(), {});
   const auto steps = static_cast<std::size_t>(std::llround(settings.duration / settings.dt));
   for (auto& s : result.series) s.reserve(steps + 1);
-  std::vector<double> state(18, 0.0);
+  std::vector<double> state(model.state_size(), 0.0);
   std::copy(options_.initial.begin(), options_.initial.end(), state.begin());
-  std::vector<double> y(memory_outputs, 0.0), u(kInputs, 0.0), saved(18), loads(nl, 0.0), y_loads(nl, 0.0);
+  std::vector<double> y(memory_outputs, 0.0), u(kInputs, 0.0), saved(state.size()), loads(nl, 0.0), y_loads(nl, 0.0);
   double conv_seconds = 0;
   constexpr std::size_t kTimingStride = 5;  // the split is measured on every 5th step and scaled (odd: the
   // convolution engine does its block work on steps n ≡ −1 mod 2^k, which an even stride would never sample)
@@ -876,6 +952,19 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
           loads[i] = l[q] + y_loads[i] + r * sample(wave.loads[i], j, wave.midpoints);
         }
       }
+      // Nonlinear model: the loads in body axes, F_b = Rᵀ F and M_b = Rᵀ M of the force and moment vectors
+      // (vsf, hsf, tm, vbm, hbm) = (F_z, F_y, M_x, M_y, M_z); the axial force F_x (inertia minus the station
+      // surge densities forward of the cut) enters only through pitch and yaw.
+      if (!settings.linear) {
+        const Eigen::Matrix3d rt = rotation_matrix(EulerAngles(saved[3], saved[4], saved[5])).transpose();
+        for (std::size_t c = 0; c < sections_.cuts().size(); ++c) {
+          double axial = 0;
+          for (std::size_t k = 0; k < d.size(); ++k) axial += sections_.cut_integral()[c][k] * (d[k][0] - d[k][12]);
+          double* l = &loads[5 * c];
+          const Eigen::Vector3d f = rt * Eigen::Vector3d(axial, l[1], l[0]), m = rt * Eigen::Vector3d(l[2], l[3], l[4]);
+          l[0] = f.z(), l[1] = f.y(), l[2] = m.x(), l[3] = m.y(), l[4] = m.z();
+        }
+      }
       // The still-water part (calm water at rest) is subtracted: it is reported by still_water_loads().
       if (!settings.linear) {
         for (std::size_t i = 0; i < nl; ++i) loads[i] -= still_water_[i];
@@ -886,6 +975,10 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
       double value = 0;
       if (sp.dof >= 0)
         value = saved[std::size_t(sp.dof)];
+      else if (sp.energy == 0)
+        value = model.kinetic_energy(saved);
+      else if (sp.energy == 1)
+        value = saved[18];
       else if (sp.load >= 0)
         value = loads[std::size_t(sp.load)];
       else {
@@ -922,6 +1015,34 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
   timings.convolution = double(kTimingStride) * conv_seconds;
   timings.total = wave.synthesis_seconds + seconds_since(start);
   return result;
+}
+
+std::array<double, 6> ModalSimulator::restoring_load(const std::array<double, 6>& pose, double amplitude, double omega,
+                                                     double heading, double phase, bool dynamic_fk) const {
+  const auto& st = sections_.stations();
+  const std::size_t n = st.size();
+  std::vector<std::vector<double>> zeta(n), slope(n), global(6);
+  std::vector<Density<Complex>> d(n);
+  const Complex a = amplitude * std::polar(1.0, phase);
+  for (std::size_t k = 0; k < n && amplitude != 0.0; ++k) {
+    const auto w = sections_.wave(k, omega, heading);
+    zeta[k] = {std::real(a * w.elevation)}, slope[k] = {std::real(a * w.slope)};
+    d[k].fill(Complex{});
+    if (st[k].solver < 0) continue;
+    // The dynamic FK part of the nonlinear model's wave force (wave_transfer without the diffraction).
+    const Vector3cd fk = w.froude_krylov - w.hydrostatic;
+    d[k][5] = fk(0), d[k][6] = fk(1), d[k][7] = fk(2), d[k][8] = w.surge_moment, d[k][12] = w.surge;
+  }
+  // The model's own force routine at t = 0 with the wave frozen (ramp 0: fully on).
+  const ModalDynamics model(sections_, speed_, false, cache_->polygons, global, zeta, slope, 1.0, false, 0.0, 6);
+  const Eigen::Matrix<double, 6, 1> eta = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(pose.data());
+  Eigen::Matrix<double, 6, 1> f =
+      model.hydrostatic_sum(1.0, 0, eta, rotation_matrix(EulerAngles(eta(3), eta(4), eta(5))));
+  if (dynamic_fk && amplitude != 0.0) {
+    const auto extra = modal_detail::global_force(st, d, speed_);
+    for (std::size_t i = 0; i < 6; ++i) f(Eigen::Index(i)) += std::real(a * extra[i]);
+  }
+  return {f(0), f(1), f(2), f(3), f(4), f(5)};
 }
 
 std::unique_ptr<Simulator> make_modal_simulator(const Vessel& vessel, double speed,

@@ -38,3 +38,5 @@ seaway_add_test(test_campaign_spectral_maxima LABEL analytic SOURCES test_campai
 seaway_add_test(test_campaign_events_long_term LABEL analytic SOURCES test_campaign_events_long_term.cpp LIBS seaway::engine)
 seaway_add_test(test_ikeda_roll_damping LABEL analytic SOURCES test_ikeda_roll_damping.cpp LIBS seaway::engine)
 seaway_add_test(test_modal_submergence LABEL analytic SOURCES test_modal_submergence.cpp LIBS seaway::engine)
+seaway_add_test(test_modal_static_moment LABEL analytic SOURCES test_modal_static_moment.cpp LIBS seaway::engine)
+seaway_add_test(test_modal_large_angle LABEL analytic SOURCES test_modal_large_angle.cpp LIBS seaway::engine)

@@ -177,6 +177,9 @@ struct ModalSimulatorOptions {
   bool direct_sum = false;  ///< memory convolution by the direct sum instead of the partitioned FFT
   std::vector<double> initial = std::vector<double>(12, 0.0);  ///< η then η̇ at t = 0 (decay tests)
   double divergence = 1e3;                                     ///< |η_i| above this [m, rad] ends the run
+  /// Nonlinear model: the rigid-body mass matrix M_rb(q) and the Coriolis/gyroscopic terms c(q, q̇) of the
+  /// Euler-angle coordinates (rigid_body.hpp); false: the constant small-angle mass matrix (as --linear).
+  bool large_angle_dynamics = true;
 };
 
 /// Wall-time split of the last run() of a workspace [s].
@@ -199,8 +202,8 @@ class ModalSimulator final : public Simulator {
                                                        double heading) const override;
   /// Several outputs from one solve of the twin, with a', b' interpolated on the kernels' frequency grid
   /// (the damping the time-domain kernels are built from; fast enough to tabulate campaign references).
-  [[nodiscard]] std::vector<std::complex<double>> transfer_functions(std::span<const std::string> outputs,
-                                                                     double omega, double heading) const override;
+  [[nodiscard]] std::vector<std::complex<double>> transfer_functions(std::span<const std::string> outputs, double omega,
+                                                                     double heading) const override;
   [[nodiscard]] double speed() const override { return speed_; }
 
   /// One regular wave ζ = A cos(ω_e t) at the origin (amplitude A [m], ω [rad/s], heading β [rad]).
@@ -212,6 +215,16 @@ class ModalSimulator final : public Simulator {
   /// Timings of the last run with `workspace`.
   [[nodiscard]] static ModalTimings timings(const SimulatorWorkspace& workspace);
   [[nodiscard]] const ModalSections& sections() const { return sections_; }
+  /// The restoring load of the nonlinear model at the frozen pose (surge, sway, heave [m], roll, pitch, yaw
+  /// [rad]), from the force routine of run(): the station buoyancy on the instantaneous sections clipped at the
+  /// local incident surface, minus the weight distribution, summed over the stations. In calm water
+  /// (amplitude 0) or under a regular wave frozen at t = 0 with elevation Re{A e^{iε} e^{−ikx cos β}} at the
+  /// stations (amplitude A [m], frequency ω [rad/s], heading β [rad], phase ε [rad]; ε = 0 puts a crest at
+  /// midship); `dynamic_fk` adds the dynamic Froude–Krylov force on the mean contour at that instant (the linear
+  /// part run() synthesises with the wave). Earth-axes force [N] and moment about the body origin [N·m].
+  [[nodiscard]] std::array<double, 6> restoring_load(const std::array<double, 6>& pose, double amplitude = 0.0,
+                                                     double omega = 0.0, double heading = 0.0, double phase = 0.0,
+                                                     bool dynamic_fk = false) const;
 
   /// The same model from sections built or restored elsewhere (the hydrodynamic cache, modal_sections_cache.hpp).
   ModalSimulator(ModalSections sections, double speed, const ModalSimulatorOptions& options);
