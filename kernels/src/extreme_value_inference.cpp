@@ -243,16 +243,22 @@ double rice_peak_cdf(double eta, double epsilon) {
 }
 
 double expected_maximum_of_peaks(double n_peaks, double epsilon) {
-  // E[max] = ∫_0^∞ (1 − F^N) dη − ∫_{−∞}^0 F^N dη.
+  // E[max] = ∫_0^∞ (1 − F^N) dη − ∫_{−∞}^0 F^N dη. In the lower tail the two terms of F cancel to rounding
+  // (both decay as e^{−η²/2ε²}), so F can come out as a tiny negative number: it is clamped to [0, 1].
+  const auto power = [&](double eta) {
+    const double f = rice_peak_cdf(eta, epsilon);
+    if (!(f > 0)) return 0.0;
+    return f >= 1 ? 1.0 : std::exp(n_peaks * std::log(f));
+  };
+  const auto complement = [&](double eta) {
+    const double f = rice_peak_cdf(eta, epsilon);
+    if (!(f > 0)) return 1.0;
+    return f >= 1 ? 0.0 : -std::expm1(n_peaks * std::log(f));
+  };
   boost::math::quadrature::tanh_sinh<double> integrator;
-  const auto upper =
-      integrator.integrate([&](double eta) { return -std::expm1(n_peaks * std::log(rice_peak_cdf(eta, epsilon))); },
-                           0.0, std::numeric_limits<double>::infinity());
+  const auto upper = integrator.integrate(complement, 0.0, std::numeric_limits<double>::infinity());
   if (epsilon <= 0) return upper;
-  const auto lower =
-      integrator.integrate([&](double eta) { return std::exp(n_peaks * std::log(rice_peak_cdf(eta, epsilon))); },
-                           -std::numeric_limits<double>::infinity(), 0.0);
-  return upper - lower;
+  return upper - integrator.integrate(power, -std::numeric_limits<double>::infinity(), 0.0);
 }
 
 double clh_expected_maximum(double n_peaks, double epsilon) {

@@ -244,6 +244,32 @@ TEST(ExtremeValueFits, CartwrightLonguetHigginsReferences) {
   EXPECT_DOUBLE_EQ(rayleigh_most_probable_maximum(1000), std::sqrt(2 * std::log(1000.0)));
 }
 
+TEST(ExtremeValueFits, BroadBandExpectedMaximumIsFiniteUpToGaussianPeaks) {
+  // Broad-band responses (ε → 1, e.g. a roll or bending record with a wide spectrum) put the Rice CDF's lower
+  // tail into cancellation; the full merchant campaign hit a NaN there. At ε = 1 the peaks are Gaussian, and
+  // E[max of N iid N(0,1)] = ∫_0^∞ (1 − Φ^N) − ∫_{−∞}^0 Φ^N, computed here by the trapezoidal rule on [−12, 12].
+  const boost::math::normal n01;
+  const double n = 500;
+  double gaussian = 0, h = 1e-4;
+  for (double x = -12; x < 12; x += h) {
+    const auto g = [&](double y) {
+      const double f = std::pow(boost::math::cdf(n01, y), n);
+      return y >= 0 ? 1 - f : -f;
+    };
+    gaussian += 0.5 * h * (g(x) + g(x + h));
+  }
+  double previous = 0;
+  for (double eps : {0.5, 0.9, 0.99, 0.9999, 1 - 1e-12}) {
+    const double e = expected_maximum_of_peaks(n, eps);
+    ASSERT_TRUE(std::isfinite(e)) << eps;
+    if (previous > 0) {
+      EXPECT_LT(e, previous) << eps;  // broader band: lower peaks, lower expected maximum
+    }
+    previous = e;
+  }
+  EXPECT_NEAR(expected_maximum_of_peaks(n, 1 - 1e-12), gaussian, 1e-4);
+}
+
 TEST(ExtremeValueFits, RejectsTooFewAndConstantSamples) {
   EXPECT_THROW((void)fit_gev(std::vector<double>{1, 2}), InputError);
   try {
