@@ -56,22 +56,7 @@ std::vector<std::size_t> resample_picks(std::size_t realizations, std::uint64_t 
 kernels::BootstrapEstimate summarise(double estimate, std::vector<double> replicates, double confidence) {
   kernels::BootstrapEstimate out;
   out.estimate = estimate;
-  const auto n = static_cast<double>(replicates.size());
-  const double mean = std::accumulate(replicates.begin(), replicates.end(), 0.0) / n;
-  double variance = 0;
-  for (const double v : replicates) variance += (v - mean) * (v - mean) / std::max(1.0, n - 1);
-  out.standard_error = std::sqrt(variance);
-  std::sort(replicates.begin(), replicates.end());
-  // The p-quantile by linear interpolation between order statistics.
-  const auto quantile = [&](double p) {
-    const double position = p * static_cast<double>(replicates.size() - 1);
-    const auto below = static_cast<std::size_t>(position);
-    const auto above = std::min(below + 1, replicates.size() - 1);
-    return replicates[below] + (position - static_cast<double>(below)) * (replicates[above] - replicates[below]);
-  };
-  out.lo = quantile(0.5 * (1 - confidence));
-  out.hi = quantile(0.5 * (1 + confidence));
-  out.replicates = std::move(replicates);  // sorted
+  kernels::summarise_bootstrap(out, std::move(replicates), confidence);
   return out;
 }
 

@@ -1,7 +1,7 @@
 #include "seaway/kernels/long_term.hpp"
 
-#include <boost/math/tools/roots.hpp>
 #include <tbb/parallel_for.h>
+#include <boost/math/tools/roots.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -101,8 +101,9 @@ ConditionRealizations resample(const ConditionRealizations& c, const std::vector
   return out;
 }
 
-// Standard error and percentile interval of the replicates.
-void summarise(BootstrapEstimate& out, std::vector<double> replicates, double confidence) {
+}  // namespace
+
+void summarise_bootstrap(BootstrapEstimate& out, std::vector<double> replicates, double confidence) {
   out.replicates = std::move(replicates);
   const auto n = static_cast<double>(out.replicates.size());
   const double mean = std::accumulate(out.replicates.begin(), out.replicates.end(), 0.0) / n;
@@ -121,6 +122,8 @@ void summarise(BootstrapEstimate& out, std::vector<double> replicates, double co
   out.hi = at(0.5 * (1 + confidence));
 }
 
+namespace {
+
 template <class Statistic>
 BootstrapEstimate bootstrap(const std::vector<ConditionRealizations>& conditions, Statistic&& statistic, int replicates,
                             std::uint64_t seed, double confidence) {
@@ -135,7 +138,7 @@ BootstrapEstimate bootstrap(const std::vector<ConditionRealizations>& conditions
     }
     values.push_back(statistic(sample));
   }
-  summarise(out, std::move(values), confidence);
+  summarise_bootstrap(out, std::move(values), confidence);
   return out;
 }
 
@@ -189,7 +192,7 @@ std::vector<BootstrapEstimate> bootstrap_return_levels(const std::vector<Conditi
     const LongTermDistribution distribution(std::move(sample));
     for (std::size_t y = 0; y < years.size(); ++y) values[y][rep] = distribution.return_level(years[y]);
   });
-  for (std::size_t y = 0; y < years.size(); ++y) summarise(out[y], std::move(values[y]), confidence);
+  for (std::size_t y = 0; y < years.size(); ++y) summarise_bootstrap(out[y], std::move(values[y]), confidence);
   return out;
 }
 

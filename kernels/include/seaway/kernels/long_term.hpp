@@ -68,6 +68,10 @@ struct BootstrapEstimate {
   std::vector<double> replicates;
 };
 
+/// Fills the standard error (sample sd) and the percentile interval at `confidence` (linear interpolation between
+/// order statistics) of `replicates` into `out`, and keeps the replicates in their order.
+void summarise_bootstrap(BootstrapEstimate& out, std::vector<double> replicates, double confidence);
+
 /// Fits `model` to each condition's pooled peaks and returns the long-term distribution
 /// (ν_i = peaks / (realizations · duration)).
 [[nodiscard]] LongTermDistribution long_term_from_peaks(const std::vector<ConditionRealizations>& conditions,
@@ -82,10 +86,9 @@ struct BootstrapEstimate {
 /// bootstrap_return_level() for several return periods [years] from the same replicates: each distinct
 /// resample of a condition is fitted once, the fits run in parallel (oneTBB), and the result is the same on
 /// any thread count.
-[[nodiscard]] std::vector<BootstrapEstimate> bootstrap_return_levels(const std::vector<ConditionRealizations>& conditions,
-                                                                     PeakModel model, const std::vector<double>& years,
-                                                                     int replicates, std::uint64_t seed,
-                                                                     double confidence = 0.95);
+[[nodiscard]] std::vector<BootstrapEstimate> bootstrap_return_levels(
+    const std::vector<ConditionRealizations>& conditions, PeakModel model, const std::vector<double>& years,
+    int replicates, std::uint64_t seed, double confidence = 0.95);
 
 /// The same bootstrap for the lifetime damage over `t_life` [s] (D_i = mean realization damage).
 [[nodiscard]] BootstrapEstimate bootstrap_lifetime_damage(const std::vector<ConditionRealizations>& conditions,
