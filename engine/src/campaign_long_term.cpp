@@ -74,8 +74,9 @@ LongTermAccumulator::LongTermAccumulator(kernels::PeakModel model, int replicate
 }
 
 LongTermAccumulator::Fit LongTermAccumulator::fit(const std::vector<double>& pooled, std::size_t realizations) const {
-  auto f = model_ == kernels::PeakModel::rayleigh ? kernels::fit_rayleigh(pooled) : kernels::fit_weibull(pooled);
-  return {std::move(f.params), static_cast<double>(pooled.size()) / (static_cast<double>(realizations) * duration_)};
+  auto params = model_ == kernels::PeakModel::rayleigh ? kernels::fit_rayleigh(pooled).params
+                                                       : kernels::fit_weibull_parameters(pooled);
+  return {std::move(params), static_cast<double>(pooled.size()) / (static_cast<double>(realizations) * duration_)};
 }
 
 kernels::ShortTermCondition LongTermAccumulator::short_term(std::size_t condition, const Fit& fit) const {

@@ -131,54 +131,90 @@ ExtremeFit finish_fit(ExtremeModel model, std::vector<double> params, std::span<
   return fit;
 }
 
-// The two-parameter Weibull MLE for excesses y > 0: the shape solves
-// Σ y^α ln y / Σ y^α − 1/α − mean(ln y) = 0 (monotone in α); then β = (Σ y^α / n)^{1/α}.
-std::pair<double, double> weibull2_mle(const std::vector<double>& y) {
-  double mean_log = 0;
-  for (double v : y) mean_log += std::log(v) / static_cast<double>(y.size());
-  const auto g = [&](double alpha) {
-    double s = 0, sl = 0;
-    for (double v : y) {
-      const double w = std::exp(alpha * (std::log(v) - mean_log));  // scaled to avoid overflow
-      s += w;
-      sl += w * std::log(v);
-    }
-    return sl / s - 1 / alpha - mean_log;
-  };
-  double lo = 1e-3, hi = 100;
-  if (g(lo) > 0 || g(hi) < 0) return {std::numeric_limits<double>::quiet_NaN(), 0.0};
-  std::uintmax_t iterations = 200;
-  const auto [a, b] =
-      boost::math::tools::toms748_solve(g, lo, hi, boost::math::tools::eps_tolerance<double>(50), iterations);
-  const double alpha = 0.5 * (a + b);
-  double s = 0;
-  for (double v : y) s += std::pow(v, alpha);
-  return {alpha, std::pow(s / static_cast<double>(y.size()), 1 / alpha)};
-}
-
-// The profile log-likelihood of the Weibull location γ, with its (β, α).
+// The profile log-likelihood of the Weibull location γ, with its (β, α), for the density
+// f(x) = (α/β) ((x−γ)/β)^{α−1} exp(−((x−γ)/β)^α), x > γ.
 struct WeibullProfile {
   double loglik = -kInf, beta = 0, alpha = 0;
 };
 
-WeibullProfile weibull_profile(double gamma, std::span<const double> x) {
-  std::vector<double> y(x.size());
-  for (std::size_t idx = 0; idx < x.size(); ++idx) y[idx] = x[idx] - gamma;
-  const auto [alpha, beta] = weibull2_mle(y);
-  if (!std::isfinite(alpha)) return {};
-  return {weibull_loglik(gamma, beta, alpha, x), beta, alpha};
-}
+// The two-parameter Weibull MLE of the excesses y_i = x_i − γ > 0, solved for one γ after another (the
+// profile over γ). With l_i = ln y_i, m = mean(l) and u_i = l_i − m, the shape solves
+//   g(α) = Σ w_i u_i / Σ w_i − 1/α = 0,  w_i = exp(α u_i)                       (∂ℓ/∂α = 0 with β eliminated)
+// where g is increasing (g' = Var_w(u) + 1/α² > 0), so the root is unique; then β = exp(m + ln(Σ w / n)/α),
+// i.e. (Σ y^α / n)^{1/α}, and at the MLE Σ (y/β)^α = n, so ℓ = n ln α − nα ln β + (α − 1) n m − n without a
+// further pass. The root is found by Newton's method safeguarded by bisection of a sign-change bracket,
+// started from the previous γ's shape (Brent's successive γ are close, so 3–4 steps suffice); the weights are
+// scaled by exp(−α u_max) against overflow. One log per excess per γ and one exp per excess per step.
+class WeibullProfiler {
+ public:
+  explicit WeibullProfiler(std::span<const double> x) : x_(x), u_(x.size()) {}
 
-ExtremeFit fit_weibull_mle(std::span<const double> x) {
+  WeibullProfile operator()(double gamma) {
+    const auto n = static_cast<double>(x_.size());
+    double m = 0;
+    for (std::size_t i = 0; i < x_.size(); ++i) {
+      const double y = x_[i] - gamma;
+      if (!(y > 0)) return {};
+      u_[i] = std::log(y);
+      m += u_[i];
+    }
+    m /= n;
+    double u_max = -kInf;
+    for (auto& u : u_) {
+      u -= m;
+      u_max = std::max(u_max, u);
+    }
+    if (!(u_max > 0)) return {};  // all excesses equal: no shape
+    struct Sums {
+      double g, dg, ddg, log_mean_w;  // g(α), g'(α), g''(α), ln(Σ w / n) with the unscaled w
+    };
+    const auto sums = [&](double alpha) {
+      double s = 0, s1 = 0, s2 = 0, s3 = 0;
+      for (const double u : u_) {
+        const double w = std::exp(alpha * (u - u_max)), wu = w * u;
+        s += w, s1 += wu, s2 += wu * u, s3 += wu * u * u;
+      }
+      // The weighted mean, variance and third central moment of u: g' = Var_w(u) + 1/α², g'' = κ3 − 2/α³.
+      const double mu = s1 / s, var = s2 / s - mu * mu, k3 = s3 / s - 3 * mu * (s2 / s) + 2 * mu * mu * mu;
+      const double inv = 1 / alpha;
+      return Sums{mu - inv, var + inv * inv, k3 - 2 * inv * inv * inv, std::log(s / n) + alpha * u_max};
+    };
+    double lo = kShapeMin, hi = kShapeMax;
+    double alpha = std::clamp(alpha_, lo, hi);
+    auto at = sums(alpha);
+    for (int step = 0; step < 200; ++step) {
+      (at.g < 0 ? lo : hi) = alpha;
+      double next = alpha - 2 * at.g * at.dg / (2 * at.dg * at.dg - at.g * at.ddg);  // Halley
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      const bool converged = std::abs(next - alpha) <= 1e-14 * alpha || hi - lo <= 1e-14 * hi;
+      alpha = next;
+      at = sums(alpha);
+      if (converged) break;
+    }
+    if (!(alpha > kShapeMin && alpha < kShapeMax) || !std::isfinite(at.g)) return {};
+    alpha_ = alpha;
+    const double log_beta = m + at.log_mean_w / alpha;
+    return {n * (std::log(alpha) - alpha * log_beta + (alpha - 1) * m - 1), std::exp(log_beta), alpha};
+  }
+
+ private:
+  static constexpr double kShapeMin = 1e-3, kShapeMax = 100;
+  std::span<const double> x_;
+  std::vector<double> u_;
+  double alpha_ = 2;  // the start of the next root search: the last shape found
+};
+
+std::vector<double> weibull_mle(std::span<const double> x) {
   const auto [lo_it, hi_it] = std::minmax_element(x.begin(), x.end());
   const double range = *hi_it - *lo_it;
   const double upper = *lo_it - 1e-6 * range;
   const double lower = *lo_it - 5 * range;
-  const auto negative = [&](double gamma) { return -weibull_profile(gamma, x).loglik; };
+  WeibullProfiler profile(x);
+  const auto negative = [&](double gamma) { return -profile(gamma).loglik; };
   const auto [gamma, value] = boost::math::tools::brent_find_minima(negative, lower, upper, 40);
   (void)value;
-  const auto p = weibull_profile(gamma, x);
-  return finish_fit(ExtremeModel::weibull, {gamma, p.beta, p.alpha}, x);
+  const auto p = profile(gamma);
+  return {gamma, p.beta, p.alpha};
 }
 
 // Least squares of ln(−ln(1 − p_i)) = α ln(x_i − γ) − α ln β over the upper tail, γ by Brent's method.
@@ -324,7 +360,13 @@ ExtremeFit fit_gev(std::span<const double> x) {
 
 ExtremeFit fit_weibull(std::span<const double> x, WeibullMethod method, double tail_fraction) {
   check_fit_sample(x);
-  return method == WeibullMethod::mle ? fit_weibull_mle(x) : fit_weibull_tail(x, tail_fraction);
+  return method == WeibullMethod::mle ? finish_fit(ExtremeModel::weibull, weibull_mle(x), x)
+                                      : fit_weibull_tail(x, tail_fraction);
+}
+
+std::vector<double> fit_weibull_parameters(std::span<const double> x) {
+  check_fit_sample(x);
+  return weibull_mle(x);
 }
 
 ExtremeFit fit_rayleigh(std::span<const double> x) {

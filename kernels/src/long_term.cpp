@@ -73,7 +73,9 @@ std::vector<double> pooled(const ConditionRealizations& c) {
 
 ShortTermCondition short_term(const ConditionRealizations& c, PeakModel model) {
   const auto peaks = pooled(c);
-  auto fit = std::make_shared<ExtremeFit>(model == PeakModel::rayleigh ? fit_rayleigh(peaks) : fit_weibull(peaks));
+  auto fit = std::make_shared<ExtremeFit>();  // the model and parameters only: the CDF needs no covariance
+  fit->model = model == PeakModel::rayleigh ? ExtremeModel::rayleigh : ExtremeModel::weibull;
+  fit->params = model == PeakModel::rayleigh ? fit_rayleigh(peaks).params : fit_weibull_parameters(peaks);
   const double rate = static_cast<double>(peaks.size()) / (static_cast<double>(c.peaks.size()) * c.duration);
   return {c.weight, rate, [fit](double x) { return 1 - fitted_cdf(*fit, fit->params, x); }};
 }

@@ -159,6 +159,49 @@ TEST(ExtremeValueFits, WeibullRecoversParameters) {
                   [&](double u) { return 1.0 + boost::math::quantile(d, u); }, {1.0, 3.0, 2.5}, 400, 60);
 }
 
+// The 3-parameter Weibull MLE (profile over the location, shape by a safeguarded Halley iteration, closed-form
+// profile log-likelihood) against an independent maximisation of the likelihood written out from the density
+// f(x) = (α/β)((x−γ)/β)^{α−1} exp(−((x−γ)/β)^α): a zoomed grid search over (γ, β, α). Sample: 560 peaks, the
+// size of a pooled condition of the merchant campaign (5 realizations × ≈ 112 peaks).
+TEST(ExtremeValueFits, WeibullMleMatchesBruteForceMaximisation) {
+  const boost::math::weibull_distribution<double> d(1.7, 3.0);
+  const auto x = draw([&](double u) { return 0.5 + boost::math::quantile(d, u); }, 560, 11);
+  const auto loglik = [&](double gamma, double beta, double alpha) {
+    double l = 0;
+    for (double v : x) {
+      const double y = v - gamma;
+      if (y <= 0 || beta <= 0 || alpha <= 0) return -1e300;
+      l += std::log(alpha / beta) + (alpha - 1) * std::log(y / beta) - std::pow(y / beta, alpha);
+    }
+    return l;
+  };
+  double g = 0.5, b = 3.0, a = 1.7, wg = 0.4, wb = 1.0, wa = 0.8;
+  double best = -1e300;
+  for (int zoom = 0; zoom < 14; ++zoom) {
+    double bg = g, bb = b, ba = a;
+    for (int i = -10; i <= 10; ++i) {
+      for (int j = -10; j <= 10; ++j) {
+        for (int k = -10; k <= 10; ++k) {
+          const double l = loglik(g + wg * i / 10, b + wb * j / 10, a + wa * k / 10);
+          if (l > best) best = l, bg = g + wg * i / 10, bb = b + wb * j / 10, ba = a + wa * k / 10;
+        }
+      }
+    }
+    g = bg, b = bb, a = ba;
+    wg *= 0.3, wb *= 0.3, wa *= 0.3;
+  }
+  const auto fit = fit_weibull(x);
+  // The reported log-likelihood (closed form at the profile MLE) is the written-out sum at the parameters.
+  EXPECT_NEAR(fit.loglik, loglik(fit.params[0], fit.params[1], fit.params[2]), 1e-9 * std::abs(fit.loglik));
+  // No higher likelihood than the fit's anywhere the grid search looked, and the same maximiser.
+  EXPECT_GE(fit.loglik, best - 1e-7);
+  EXPECT_NEAR(fit.params[0], g, 1e-4);
+  EXPECT_NEAR(fit.params[1], b, 1e-4);
+  EXPECT_NEAR(fit.params[2], a, 1e-4);
+  // The parameters-only entry point of the bootstraps gives the same numbers.
+  EXPECT_EQ(fit_weibull_parameters(x), fit.params);
+}
+
 TEST(ExtremeValueFits, WeibullTailLeastSquaresRecoversParameters) {
   // Least squares on the upper 30 % with plotting positions i/(n+1): consistent, less efficient than MLE, so
   // checked on a large sample (n = 20000) against the truth with a tolerance of a few per cent.

@@ -60,6 +60,9 @@ enum class WeibullMethod { mle, tail_least_squares };
 /// fitted, with plotting positions i/(n+1).
 [[nodiscard]] ExtremeFit fit_weibull(std::span<const double> peaks, WeibullMethod method = WeibullMethod::mle,
                                      double tail_fraction = 0.3);
+/// The parameters {location γ, scale β, shape α} of fit_weibull(peaks) by MLE, the same numbers, without the
+/// covariance (which costs about a third of a fit): for the long-term bootstraps' many replicate fits.
+[[nodiscard]] std::vector<double> fit_weibull_parameters(std::span<const double> peaks);
 /// Rayleigh MLE σ² = Σx²/(2n).
 [[nodiscard]] ExtremeFit fit_rayleigh(std::span<const double> peaks);
 /// GPD MLE of the excesses over `threshold` of the cluster maxima of `series` (runs declustering with run
