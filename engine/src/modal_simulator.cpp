@@ -329,8 +329,9 @@ class ModalDynamics final : public DynamicModel {
                                     const Eigen::Matrix3d& rot) const {
     const auto& sk = s_.stations()[k];
     const double rho = s_.strip().rho(), g = s_.strip().g();
-    const double zeta = r * sample(zeta_[k], j, midpoints_);
-    const double slope = r * sample(slope_[k], j, midpoints_);
+    const double* samples = wave_samples(j);
+    const double zeta = r * samples[k];
+    const double slope = r * samples[surface_count() + k];
     const double x = sk.x;
     const Eigen::Vector2d normal(rot(2, 1) - slope * rot(1, 1), rot(2, 2) - slope * rot(1, 2));
     const double level = zeta + slope * (eta(1) + rot(1, 0) * x) - eta(2) - rot(2, 0) * x;
@@ -396,8 +397,9 @@ class ModalDynamics final : public DynamicModel {
       force += conservative;
       if (timed) hydro_seconds_ += seconds_since(start);
     }
+    const double* forces = wave_samples(j) + 2 * surface_count();
     for (std::size_t i = 0; i < 6; ++i) {
-      force(Eigen::Index(i)) += r * sample(global_[i], j, midpoints_) + (memory.empty() ? 0.0 : memory[i]);
+      force(Eigen::Index(i)) += r * forces[i] + (memory.empty() ? 0.0 : memory[i]);
     }
     // The restraints act on the coordinates themselves (generalised forces, conservative springs).
     const Eigen::Matrix<double, 6, 1> restraint = restraint_ * eta + s_.restraint_damping() * vel;
@@ -475,6 +477,29 @@ class ModalDynamics final : public DynamicModel {
   Eigen::Matrix<double, 6, 12> linear_matrix_ = Eigen::Matrix<double, 6, 12>::Zero();
   mutable std::vector<Density<double>> d_;
   mutable std::vector<modal_detail::ClipHint> hints_;  // per station: where the next clip's search starts
+
+  // The wave samples at stage index j (before the ramp): ζ of every station, then ∂ζ/∂y, then the six
+  // generalised wave forces, computed once per j and kept in slot j mod 4 (the RK stages 2 and 3 share
+  // t_n + dt/2, stage 4 and the next step's stage 1 share t_{n+1}). The values are those of sample().
+  struct WaveSlot {
+    std::size_t j = static_cast<std::size_t>(-1);
+    std::vector<double> values;
+  };
+  mutable std::array<WaveSlot, 4> wave_slots_;
+  // Stations with surface samples: none in the linear model (no clipped hydrostatics).
+  [[nodiscard]] std::size_t surface_count() const { return linear_ ? 0 : zeta_.size(); }
+  const double* wave_samples(std::size_t j) const {
+    WaveSlot& slot = wave_slots_[j & 3];
+    if (slot.j != j) {
+      const std::size_t n = surface_count();
+      slot.values.resize(2 * n + 6);
+      for (std::size_t k = 0; k < n; ++k) slot.values[k] = sample(zeta_[k], j, midpoints_);
+      for (std::size_t k = 0; k < n; ++k) slot.values[n + k] = sample(slope_[k], j, midpoints_);
+      for (std::size_t i = 0; i < 6; ++i) slot.values[2 * n + i] = sample(global_[i], j, midpoints_);
+      slot.j = j;
+    }
+    return slot.values.data();
+  }
 };
 
 // Per-thread buffers reused from run to run: the synthesis FFT plan and arrays, the coefficient arrays and
@@ -496,10 +521,11 @@ class ModalWorkspace final : public SimulatorWorkspace {
     }
     return *synthesizer;
   }
+  // A spare series with its old contents (the caller overwrites them: resizing a cleared vector would
+  // zero-fill it first).
   std::vector<double> take_series() {
     std::vector<double> out;
     if (!spare_series.empty()) out = std::move(spare_series.back()), spare_series.pop_back();
-    out.clear();
     return out;
   }
   void give_back(std::vector<std::vector<double>>& series) {
@@ -788,7 +814,7 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
     std::vector<double> out;
     if (std::all_of(c[q].begin(), c[q].end(), [](const Complex& v) { return v == Complex{}; })) return out;
     out = ws.take_series();
-    out.resize(grid.samples);
+    out.resize(grid.samples);  // every sample is overwritten by synthesize()
     synthesizer.synthesize(encounter, c[q], out);
     for (std::size_t i = out.size(); i < needed; ++i) out.push_back(out[i - grid.fft_length]);
     return out;

@@ -1,6 +1,8 @@
 #include "seaway/spectra/synthesis.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 #include <stdexcept>
 
@@ -195,7 +197,10 @@ void Synthesizer::synthesize(const EncounterSea& sea, std::span<const std::compl
     }
   }
   plan_->execute(spectrum_, series_);
-  for (std::size_t j = 0; j < grid_.samples; ++j) out[j] = series_[j % n];
+  // out[j] = series_[j mod N], copied period by period (no division per sample).
+  for (std::size_t first = 0; first < grid_.samples; first += n) {
+    std::copy_n(series_.data(), std::min(n, grid_.samples - first), out.begin() + static_cast<std::ptrdiff_t>(first));
+  }
 }
 
 void direct_synthesis(const EncounterSea& sea, std::span<const std::complex<double>> coefficients,
