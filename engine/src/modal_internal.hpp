@@ -77,7 +77,60 @@ struct ClipPolygon {
   std::size_t keel = 0;                         // the lowest vertex
   bool convex = false;                          // every turn has the same sense (collinear vertices allowed)
   [[nodiscard]] std::size_t size() const { return y.size(); }
+  // Non-convex polygons: the vertices off the strict convex hull come in chains ("pockets") between two
+  // consecutive hull vertices `before` → … → `after` (cyclic). `pockets_known` is false when the hull
+  // vertices do not follow the polygon's order (not a simple polygon): then every vertex is checked.
+  struct Pocket {
+    std::size_t before = 0, after = 0;
+  };
+  std::vector<Pocket> pockets;
+  bool pockets_known = false;
 };
+
+// The pockets of a polygon (see ClipPolygon): the strict convex hull by Andrew's monotone chain, then the
+// runs of polygon vertices between consecutive hull vertices.
+inline void find_pockets(ClipPolygon& poly) {
+  const std::size_t n = poly.size();
+  poly.pockets.clear();
+  poly.pockets_known = false;
+  if (n < 4) return;
+  std::vector<std::size_t> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return poly.y[a] < poly.y[b] || (poly.y[a] == poly.y[b] && poly.z[a] < poly.z[b]);
+  });
+  auto turn = [&](std::size_t o, std::size_t a, std::size_t b) {
+    return (poly.y[a] - poly.y[o]) * (poly.z[b] - poly.z[o]) - (poly.z[a] - poly.z[o]) * (poly.y[b] - poly.y[o]);
+  };
+  std::vector<std::size_t> hull;  // counter-clockwise, collinear and repeated points left out
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t floor = hull.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t v = pass == 0 ? order[i] : order[n - 1 - i];
+      while (hull.size() >= floor + 2 && turn(hull[hull.size() - 2], hull.back(), v) <= 0) hull.pop_back();
+      hull.push_back(v);
+    }
+    hull.pop_back();  // the last point of each chain starts the other one
+  }
+  const std::size_t m = hull.size();
+  if (m < 3) return;
+  std::vector<std::size_t> position(n, n);  // position of a vertex in `hull`, n if off the hull
+  for (std::size_t i = 0; i < m; ++i) position[hull[i]] = i;
+  std::vector<std::size_t> on;  // hull vertices in the polygon's order
+  for (std::size_t k = 0; k < n; ++k) {
+    if (position[k] != n) on.push_back(k);
+  }
+  if (on.size() != m) return;
+  // Consecutive hull vertices along the polygon must be neighbours on the hull, all in one sense.
+  const std::size_t step = (position[on[1]] + m - position[on[0]]) % m;
+  if (step != 1 && step != m - 1) return;
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t a = on[i], b = on[(i + 1) % m];
+    if ((position[b] + m - position[a]) % m != step) return;
+    if ((b + n - a) % n > 1) poly.pockets.push_back({a, b});
+  }
+  poly.pockets_known = true;
+}
 
 inline ClipPolygon prepare_polygon(const std::vector<Eigen::Vector2d>& polygon) {
   ClipPolygon out;
@@ -103,6 +156,7 @@ inline ClipPolygon prepare_polygon(const std::vector<Eigen::Vector2d>& polygon) 
   }
   // Collinear vertices (turn ≈ 0) are allowed; a turn of the other sense beyond round-off is not.
   out.convex = n >= 3 && (turn_min >= -1e-12 * scale || turn_max <= 1e-12 * scale);
+  if (!out.convex) find_pockets(out);
   return out;
 }
 
@@ -224,9 +278,27 @@ inline ClippedSection clip_convex(const ClipPolygon& poly, const Eigen::Vector2d
       d_entry = dist(entry);
     } while (d_entry > 0);
   }
-  if (!poly.convex) {
-    // A non-convex section may have more than one kept run: check that entry..exit is the only one.
-    // Counted range by range (branch-free loops): kept vertices outside the run, dry ones inside it.
+  if (!poly.convex && poly.pockets_known) {
+    // A non-convex section may have more than one kept run. Its hull vertices, a convex polygon in the
+    // polygon's order, change between kept and dry at most twice; so there are more runs only if some
+    // pocket before → … → after changes more often than the hull edge before → after it replaces.
+    for (const auto& pocket : poly.pockets) {
+      bool kept = dist(pocket.before) <= 0;
+      const bool kept_after = dist(pocket.after) <= 0;
+      std::size_t changes = 0;
+      for (std::size_t i = next(pocket.before);; i = next(i)) {
+        const bool now = dist(i) <= 0;
+        changes += static_cast<std::size_t>(now != kept);
+        kept = now;
+        if (i == pocket.after) break;
+      }
+      if (changes != static_cast<std::size_t>(kept_after != (dist(pocket.before) <= 0))) {
+        return clip_scan(poly, normal, level);
+      }
+    }
+  } else if (!poly.convex) {
+    // Not a simple polygon: check that entry..exit is the only run against every vertex, range by range
+    // (branch-free loops): kept vertices outside the run, dry ones inside it.
     std::size_t wrong = 0;
     auto count = [&](std::size_t from, std::size_t to, bool in_run) {
       for (std::size_t i = from; i < to; ++i) wrong += static_cast<std::size_t>((dist(i) <= 0) != in_run);
