@@ -82,6 +82,7 @@ struct ClipPolygon {
   // vertices do not follow the polygon's order (not a simple polygon): then every vertex is checked.
   struct Pocket {
     std::size_t before = 0, after = 0;
+    double y_min = 0, y_max = 0, z_min = 0, z_max = 0;  // bounding box of before … after
   };
   std::vector<Pocket> pockets;
   bool pockets_known = false;
@@ -127,7 +128,15 @@ inline void find_pockets(ClipPolygon& poly) {
   for (std::size_t i = 0; i < m; ++i) {
     const std::size_t a = on[i], b = on[(i + 1) % m];
     if ((position[b] + m - position[a]) % m != step) return;
-    if ((b + n - a) % n > 1) poly.pockets.push_back({a, b});
+    if ((b + n - a) % n > 1) {
+      ClipPolygon::Pocket pocket{a, b, poly.y[a], poly.y[a], poly.z[a], poly.z[a]};
+      for (std::size_t k = a; k != b; k = k + 1 == n ? 0 : k + 1) {
+        const std::size_t v = k + 1 == n ? 0 : k + 1;
+        pocket.y_min = std::min(pocket.y_min, poly.y[v]), pocket.y_max = std::max(pocket.y_max, poly.y[v]);
+        pocket.z_min = std::min(pocket.z_min, poly.z[v]), pocket.z_max = std::max(pocket.z_max, poly.z[v]);
+      }
+      poly.pockets.push_back(pocket);
+    }
   }
   poly.pockets_known = true;
 }
@@ -282,7 +291,15 @@ inline ClippedSection clip_convex(const ClipPolygon& poly, const Eigen::Vector2d
     // A non-convex section may have more than one kept run. Its hull vertices, a convex polygon in the
     // polygon's order, change between kept and dry at most twice; so there are more runs only if some
     // pocket before → … → after changes more often than the hull edge before → after it replaces.
+    // A pocket whose bounding box lies on one side of the line has no change: the corner bounds use the
+    // same floating-point expression as dist(), which is monotone in y and z (one sign each).
     for (const auto& pocket : poly.pockets) {
+      const double far =
+          ny * (ny >= 0 ? pocket.y_max : pocket.y_min) + nz * (nz >= 0 ? pocket.z_max : pocket.z_min) - level;
+      if (far <= 0) continue;  // every vertex of before … after kept
+      const double near =
+          ny * (ny >= 0 ? pocket.y_min : pocket.y_max) + nz * (nz >= 0 ? pocket.z_min : pocket.z_max) - level;
+      if (near > 0) continue;  // every vertex dry
       bool kept = dist(pocket.before) <= 0;
       const bool kept_after = dist(pocket.after) <= 0;
       std::size_t changes = 0;

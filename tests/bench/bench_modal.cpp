@@ -9,6 +9,7 @@
 
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,7 +27,8 @@ using namespace seaway;
 
 struct Figures {
   engine::ModalTimings t;
-  double cpu = 0;  // process CPU time per realization [s] (independent of the machine's load)
+  double cpu = 0;      // process CPU time per realization [s] (independent of the machine's load)
+  double cpu_min = 0;  // the smallest of the realizations' CPU times [s] (the least disturbed one)
   double rest() const { return t.total - t.synthesis - t.convolution - t.hydrostatics; }
 };
 
@@ -45,7 +47,9 @@ Figures measure(const engine::ModalSimulator& sim, const engine::SeaCase& sea, e
   for (int r = 0; r < realizations; ++r) {
     const std::clock_t c0 = std::clock();
     const auto result = sim.run(sea, settings, outputs, *workspace);
-    sum.cpu += double(std::clock() - c0) / CLOCKS_PER_SEC / realizations;
+    const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+    sum.cpu += cpu / realizations;
+    sum.cpu_min = r == 0 ? cpu : std::min(sum.cpu_min, cpu);
     if (result.status != engine::RunStatus::completed) std::printf("  run failed: %s\n", result.reason.c_str());
     const auto t = engine::ModalSimulator::timings(*workspace);
     sum.t.synthesis += t.synthesis / realizations, sum.t.convolution += t.convolution / realizations;
@@ -56,8 +60,9 @@ Figures measure(const engine::ModalSimulator& sim, const engine::SeaCase& sea, e
 
 void print(const char* label, const Figures& f) {
   std::printf(
-      "%-34s wall %7.3f s (cpu %7.3f s)  synthesis %7.3f  convolution %7.3f  FK/hydrostatics %7.3f  rest %7.3f\n",
-      label, f.t.total, f.cpu, f.t.synthesis, f.t.convolution, f.t.hydrostatics, f.rest());
+      "%-34s wall %7.3f s (cpu %7.3f s, min %7.3f s)  synthesis %7.3f  convolution %7.3f  FK/hydrostatics %7.3f  "
+      "rest %7.3f\n",
+      label, f.t.total, f.cpu, f.cpu_min, f.t.synthesis, f.t.convolution, f.t.hydrostatics, f.rest());
 }
 
 }  // namespace
