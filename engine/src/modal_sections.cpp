@@ -176,19 +176,11 @@ ModalSections::ModalSections(const Vessel& vessel, const ModalOptions& options)
       if (std::abs(next - a44) <= 1e-10 * std::abs(next)) break;
       a44 = next;
     }
-    b44_linear_ = vessel.spec.roll_linear * 2.0 * std::sqrt((i44 + a44) * c44);
-    b44_quadratic_ = vessel.spec.roll_quadratic * (i44 + a44);
-    if (const auto* ikeda = strip_.ikeda()) {
-      // Ikeda's components at the roll natural frequency, the reference amplitude and the vessel file's speed
-      // (docs/strip_theory.md "Viscous roll damping": the time-domain B1 φ̇ + B2 |φ̇| φ̇).
-      const auto t = ikeda
-                         ->components(std::sqrt(c44 / (i44 + a44)), ikeda->parameters().reference_amplitude,
-                                      vessel.spec.speed.value_or(0.0))
-                         .total();
-      b44_linear_ += t.linear;
-      b44_quadratic_ += t.quadratic;
-    }
+    roll_frequency_ = std::sqrt(c44 / (i44 + a44));
+    b44_fraction_linear_ = vessel.spec.roll_linear * 2.0 * std::sqrt((i44 + a44) * c44);
+    b44_fraction_quadratic_ = vessel.spec.roll_quadratic * (i44 + a44);
   }
+  set_roll_damping_speed(vessel.spec.speed.value_or(0.0));
   // Soft restraints: k = (M + A∞)(2π/T)², b = 2 ζ √(k (M + A∞)).
   const Matrix6d inertia = mass_ + mu_total_;
   const std::array<std::pair<int, double>, 3> springs{
@@ -215,6 +207,23 @@ Matrix6d ModalSections::restraint_stiffness(double speed) const {
     k(5, 5) += speed * speed * munk;
   }
   return k;
+}
+
+RollDampingPart ModalSections::roll_damping(double speed) const {
+  RollDampingPart out{b44_fraction_linear_, b44_fraction_quadratic_};
+  if (const auto* ikeda = strip_.ikeda(); ikeda && roll_frequency_ > 0.0) {
+    // Ikeda's components at the roll natural frequency, the reference amplitude and the speed U
+    // (docs/strip_theory.md "Viscous roll damping": the time-domain B1 φ̇ + B2 |φ̇| φ̇).
+    const auto t = ikeda->components(roll_frequency_, ikeda->parameters().reference_amplitude, speed).total();
+    out.linear += t.linear;
+    out.quadratic += t.quadratic;
+  }
+  return out;
+}
+
+void ModalSections::set_roll_damping_speed(double speed) {
+  const auto part = roll_damping(speed);
+  b44_linear_ = part.linear, b44_quadratic_ = part.quadratic;
 }
 
 Matrix3cd ModalSections::impedance(std::size_t k, double omega_e) const {
@@ -373,6 +382,7 @@ ModalResponse ModalSections::response(double omega, double beta, double speed, b
     waves[k] = wave(k, omega, beta);
   }
   const auto& m = vessel_.mass;
+  const double b44_speed = roll_damping(speed).linear;  // B1 at this speed (Ikeda's lift and speed factors)
   // The station densities of a motion X (η̇ = iω X, η̈ = −ω² X) plus, with `wave`, the wave forces.
   auto densities = [&](const Vector6cd& xm, bool with_wave) {
     std::vector<Density<Complex>> d(n);
@@ -396,7 +406,7 @@ ModalResponse ModalSections::response(double omega, double beta, double speed, b
       v[5] = h(0);
       v[6] = h(1) - rho * g * 2.0 * b * (xm(2) - s.x * xm(4));
       v[7] = h(2) - (rho * g * (2.0 / 3.0 * b * b * b + s.area * s.zb) - s.mass * g * m.zg) * xm(3) -
-             iw * b44_linear_ * s.mass / m.mass * xm(3);
+             iw * b44_speed * s.mass / m.mass * xm(3);
       v[8] = -(rho * g * s.area * s.zb - s.mass * g * m.zg) * xm(4);
       v[9] = p(0), v[10] = p(1), v[11] = p(2);
       if (with_wave) {

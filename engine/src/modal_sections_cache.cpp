@@ -189,7 +189,7 @@ std::vector<unsigned char> ModalSectionsCodec::encode(const ModalSections& s, do
   write_grid(body, s.b_grid_);
   body.real(s.band_max_);
   for (const auto* m : {&s.mass_, &s.mu_total_, &s.restoring_, &s.restraint_k_, &s.restraint_b_}) body.matrix(*m);
-  body.real(s.b44_linear_), body.real(s.b44_quadratic_);
+  body.real(s.b44_fraction_linear_), body.real(s.b44_fraction_quadratic_), body.real(s.roll_frequency_);
   body.reals(s.cuts_);
   write_table(body, s.cut_integral_);
   write_table(body, s.cut_at_);
@@ -214,7 +214,7 @@ RestoredModal ModalSectionsCodec::decode(std::span<const unsigned char> blob, co
   s.b_grid_ = read_grid(r);
   s.band_max_ = r.real();
   for (auto* m : {&s.mass_, &s.mu_total_, &s.restoring_, &s.restraint_k_, &s.restraint_b_}) r.matrix(*m);
-  s.b44_linear_ = r.real(), s.b44_quadratic_ = r.real();
+  s.b44_fraction_linear_ = r.real(), s.b44_fraction_quadratic_ = r.real(), s.roll_frequency_ = r.real();
   s.cuts_ = r.reals();
   s.cut_integral_ = read_table(r);
   s.cut_at_ = read_table(r);
@@ -236,6 +236,8 @@ RestoredModal ModalSectionsCodec::decode(std::span<const unsigned char> blob, co
   if (!fits) {
     throw CorruptCacheError("the stored stations are not those of the vessel");
   }
+  // The speed-independent parts are stored; Ikeda's components are evaluated at the speed (the simulator's own).
+  s.set_roll_damping_speed(vessel.spec.speed.value_or(0.0));
   return out;
 }
 

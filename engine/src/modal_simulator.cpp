@@ -521,6 +521,7 @@ ModalSimulator::ModalSimulator(ModalSections sections, double speed, const Modal
   if (!(speed >= 0.0) || !std::isfinite(speed)) {
     throw InputError({}, "--speed", format_value(speed), "out of range", "speed >= 0 m/s");
   }
+  sections_.set_roll_damping_speed(speed);  // Ikeda's B1, B2 at this simulator's speed
   for (const auto& station : vessel.hull.stations) {
     cache_->polygons.push_back(modal_detail::prepare_polygon(section_polygon(station.contour)));
   }

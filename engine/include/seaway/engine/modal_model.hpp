@@ -139,10 +139,20 @@ class ModalSections {
   /// directionally stable, as a course-keeping autopilot would make it).
   [[nodiscard]] Matrix6d restraint_stiffness(double speed) const;
   [[nodiscard]] const Matrix6d& restraint_damping() const { return restraint_b_; }
-  /// Linear viscous roll damping [N·m·s] (fraction of critical at the roll natural frequency).
+  /// Linear viscous roll damping B1 [N·m·s] at the speed of set_roll_damping_speed() (the fractions of critical
+  /// at the roll natural frequency plus, with model = "ikeda", Ikeda's B1 there).
   [[nodiscard]] double roll_damping_linear() const { return b44_linear_; }
-  /// Quadratic roll damping coefficient B2 of −B2 |η̇4| η̇4 [N·m·s²].
+  /// Quadratic roll damping coefficient B2 of −B2 |η̇4| η̇4 [N·m·s²] at the speed of set_roll_damping_speed().
   [[nodiscard]] double roll_damping_quadratic() const { return b44_quadratic_; }
+  /// B1 [N·m·s] and B2 [N·m·s²] at speed U [m/s]: the fractions (speed independent) plus, with model = "ikeda",
+  /// Ikeda's components at the roll natural frequency, the reference amplitude and U (lift, friction and eddy
+  /// speed factors). The twin's response(ω, β, U) uses this at its U.
+  [[nodiscard]] RollDampingPart roll_damping(double speed) const;
+  /// Sets the speed U [m/s] of roll_damping_linear() / roll_damping_quadratic() (default: the vessel file's
+  /// operation.speed, or 0); ModalSimulator sets its own speed.
+  void set_roll_damping_speed(double speed);
+  /// The roll natural frequency with a'44 at it [rad/s] (0 if C44 ≤ 0), where the damping is evaluated.
+  [[nodiscard]] double roll_frequency() const { return roll_frequency_; }
   /// Cut positions [m] and the cut weights (∫_{cut}^{bow} f dx = Σ integral[k] f_k; f(cut) = Σ at_cut[k] f_k).
   [[nodiscard]] const std::vector<double>& cuts() const { return cuts_; }
   [[nodiscard]] const std::vector<std::vector<double>>& cut_integral() const { return cut_integral_; }
@@ -166,7 +176,8 @@ class ModalSections {
   double band_max_ = 0;
   Matrix6d mass_ = Matrix6d::Zero(), mu_total_ = Matrix6d::Zero(), restoring_ = Matrix6d::Zero();
   Matrix6d restraint_k_ = Matrix6d::Zero(), restraint_b_ = Matrix6d::Zero();
-  double b44_linear_ = 0, b44_quadratic_ = 0;
+  double b44_linear_ = 0, b44_quadratic_ = 0;  // at the speed of set_roll_damping_speed()
+  double b44_fraction_linear_ = 0, b44_fraction_quadratic_ = 0, roll_frequency_ = 0;  // speed independent
   std::vector<double> cuts_;
   std::vector<std::vector<double>> cut_integral_, cut_at_;
 };

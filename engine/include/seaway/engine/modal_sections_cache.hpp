@@ -30,7 +30,7 @@ namespace seaway::engine {
 inline constexpr int modal_build_version = 1;
 
 /// The version of the blob layout; a blob of another version is not read (it is rebuilt).
-inline constexpr std::uint32_t modal_cache_format = 1;
+inline constexpr std::uint32_t modal_cache_format = 2;  // 2: roll damping stored speed independent
 
 /// FNV-1a 64 of `bytes` [-], continuing from `hash` (the offset basis by default).
 [[nodiscard]] std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t hash = 0xcbf29ce484222325ULL);
