@@ -35,6 +35,7 @@ struct SimulateArgs {
   std::string rho = "1025", g = "9.80665", ulen = "1";
   std::string convolution = "fft", format = "csv";
   bool linear = false;
+  bool fk_instantaneous = false;  // modal model: FK on the instantaneous contour (not with --linear)
   std::string capsize_angle = "60", kernel_gate = "0.02", initial_roll = "0";
   std::vector<std::string> outputs;
   std::string command_line;  // for the replay line of a failure
@@ -206,6 +207,12 @@ void run_modal(const SimulateArgs& args, Context& ctx) {
   const auto vessel = engine::build_vessel(engine::read_vessel_file(args.vessel));
   engine::ModalSimulatorOptions options;
   options.direct_sum = cummins.direct_sum;
+  if (args.fk_instantaneous && args.linear) {
+    throw InputError({}, "--fk-instantaneous", "true",
+                     "not with --linear (the linear model has no instantaneous contour)",
+                     "--fk-instantaneous or --linear, not both");
+  }
+  options.fk_instantaneous = args.fk_instantaneous;
   options.model.kernel_gate_rms = positive(args.kernel_gate, "--kernel-gate", "(RMS relative error)");
   const double roll0 = kernels::parse_number(args.initial_roll, "--initial-roll", "|roll| < capsize angle deg");
   if (!(std::abs(roll0) < capsize)) {
@@ -282,6 +289,10 @@ void run_simulate(const SimulateArgs& args, Context& ctx) {
     run_modal(args, ctx);
     return;
   }
+  if (args.fk_instantaneous) {
+    throw InputError({}, "--fk-instantaneous", "true", "only for the modal model of a vessel file",
+                     "VESSEL.toml instead of --wamit");
+  }
   if (kernels::parse_number(args.speed, "--speed", "0 m/s (global Cummins model)") != 0.0) {
     throw InputError({}, "--speed", args.speed, "forward speed not supported by the global Cummins model", "0 m/s");
   }
@@ -350,9 +361,13 @@ void add_simulate_command(CLI::App& app, CommandList& commands) {
   cmd->add_option("--format", args->format, "output format: csv")->capture_default_str();
   cmd->add_flag("--linear", args->linear,
                 "modal model: every nonlinear part off (the linear system of seaway hydro --model modal)");
+  cmd->add_flag("--fk-instantaneous", args->fk_instantaneous,
+                "modal model: the dynamic Froude-Krylov pressure integrated over the instantaneous wetted contour "
+                "(slower, for verification; not with --linear)");
   cmd->add_option("--capsize-angle", args->capsize_angle, "modal model: |roll| ending the run as capsized [deg]")
       ->capture_default_str();
-  cmd->add_option("--initial-roll", args->initial_roll, "modal model: roll angle at t = 0 [deg] (free decays, parametric roll)")
+  cmd->add_option("--initial-roll", args->initial_roll,
+                  "modal model: roll angle at t = 0 [deg] (free decays, parametric roll)")
       ->capture_default_str();
   cmd->add_option("--kernel-gate", args->kernel_gate,
                   "modal model: largest RMS relative error of a station kernel's rebuilt damping")

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <utility>
 
+#include "modal_fk_instantaneous.hpp"
 #include "modal_internal.hpp"
 #include "seaway/engine/hydrostatics.hpp"
 #include "seaway/engine/integrator.hpp"
@@ -167,16 +168,29 @@ struct ModalSimulator::Wave {
   std::vector<std::vector<double>> loads;   // 5 per cut
   std::vector<std::vector<double>> zeta;    // per station (nonlinear only)
   std::vector<std::vector<double>> slope;   // per station ∂ζ/∂y (nonlinear only)
+  modal_fk::PressureSeries fk;              // fk_instantaneous: the incident-pressure coefficients per station
   double synthesis_seconds = 0;
 };
 
 namespace {
 
+// The dynamic FK part of the nonlinear model per unit amplitude: the linear FK on the mean contour less what the
+// clipped hydrostatics carries. The clip's buoyancy ρ g A acts vertically at the clipped centroid, while the linear
+// hydrostatic pressure ρ g (ζ0 + y ∂ζ/∂y − z) on the contour also has the horizontal part −ρ g A ∂ζ/∂y and its roll
+// moment ρ g A z_B ∂ζ/∂y (divergence theorem over the wet section): those stay in the synthesised part.
+Vector3cd dynamic_froude_krylov(const ModalSections& s, std::size_t k, const StationWave& w) {
+  const double rho_g = s.strip().rho() * s.strip().g(), area = s.stations()[k].area, zb = s.stations()[k].zb;
+  Vector3cd fk = w.froude_krylov - w.hydrostatic;
+  fk(0) -= rho_g * area * w.slope;
+  fk(2) += rho_g * area * zb * w.slope;
+  return fk;
+}
+
 // The linear wave quantities per unit amplitude: 6 global forces, 5 loads per cut, then ζ and ∂ζ/∂y per
 // station. In the nonlinear model the FK term is the dynamic part only (the clipped hydrostatics carries
 // ρ g ζ on the mean contour itself).
 std::vector<Complex> wave_transfer(const ModalSections& s, double omega, double beta, double speed, bool linear,
-                                   bool interpolated) {
+                                   bool interpolated, bool fk_on_contour = false) {
   const auto& st = s.stations();
   const std::size_t n = st.size();
   const double g = s.strip().g();
@@ -194,7 +208,8 @@ std::vector<Complex> wave_transfer(const ModalSections& s, double omega, double 
     if (st[k].solver < 0) continue;
     const Matrix3cd z = interpolated ? s.impedance_interpolated(k, we) : s.impedance(k, we);
     const Vector3cd h = -z * w.beta, p = z * w.beta / iw;
-    const Vector3cd fk = linear ? w.froude_krylov : Vector3cd(w.froude_krylov - w.hydrostatic);
+    Vector3cd fk = linear ? w.froude_krylov : dynamic_froude_krylov(s, k, w);
+    if (fk_on_contour && !linear) fk.setZero();  // fk_instantaneous: integrated on the instantaneous contour instead
     v[5] = h(0) + fk(0), v[6] = h(1) + fk(1), v[7] = h(2) + fk(2);
     v[8] = w.surge_moment;
     v[9] = p(0), v[10] = p(1), v[11] = p(2);
@@ -320,6 +335,7 @@ class ModalDynamics final : public DynamicModel {
       if (linear_part) continue;
       const auto c = have_record_ ? recorded_[k] : hydrostatic(k, r, j, eta, rot);
       v[6] += c[0], v[7] += c[1], v[8] += c[2];
+      if (fk_) modal_fk::add_to_density(have_record_ ? fk_recorded_[k] : fk_last_[k], sk.x, v);
     }
   }
 
@@ -335,6 +351,7 @@ class ModalDynamics final : public DynamicModel {
     const Eigen::Vector2d normal(rot(2, 1) - slope * rot(1, 1), rot(2, 2) - slope * rot(1, 2));
     const double level = zeta + slope * (eta(1) + rot(1, 0) * x) - eta(2) - rot(2, 0) * x;
     const auto cut = modal_detail::clip_convex(polygons_[k], normal, level, hints_[k]);
+    if (fk_) fk_last_[k] = modal_fk::station_load(*fk_, k, polygons_[k], x, r, j, eta, rot, normal, level);
     const double buoyancy = rho * g * cut.area, weight = sk.mass * g;
     const Eigen::Vector3d centre = rot * Eigen::Vector3d(x, cut.centroid.x(), cut.centroid.y());
     const Eigen::Vector3d gravity = rot * Eigen::Vector3d(x, 0.0, s_.vessel().mass.zg);
@@ -353,6 +370,10 @@ class ModalDynamics final : public DynamicModel {
       if (record_) recorded_[k] = c;
       const double w = st[k].weight;
       force(2) += w * c[0], force(3) += w * c[1], force(4) += w * (c[2] - st[k].x * c[0]);
+      if (fk_) {
+        if (record_) fk_recorded_[k] = fk_last_[k];
+        modal_fk::add_to_force(fk_last_[k], w, st[k].x, force);
+      }
     }
     return force;
   }
@@ -448,6 +469,15 @@ class ModalDynamics final : public DynamicModel {
     }
     return d_;
   }
+
+  // fk_instantaneous: the dynamic FK on the instantaneous contour (modal_fk_instantaneous.hpp), per station.
+  void set_fk(const modal_fk::PressureSeries* fk) {
+    fk_ = fk && fk->active() ? fk : nullptr;
+    fk_last_.assign(s_.stations().size(), {});
+    fk_recorded_ = fk_last_;
+  }
+  const modal_fk::PressureSeries* fk_ = nullptr;
+  mutable std::vector<modal_fk::StationFk> fk_last_, fk_recorded_;
 
   // The split of the time, measured on the steps with timed_ set (every kTimingStride-th step of integrate(): the clock
   // reads of every stage would cost about 0.03 s per hour).
@@ -760,7 +790,8 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
     if (!cached) {
       auto built = std::make_shared<WaveTable>(nodes);
       for (std::size_t m = 0; m < nodes; ++m) {
-        (*built)[m] = wave_transfer(sections_, lo + double(m) * table_step, key.heading, speed_, linear, true);
+        (*built)[m] = wave_transfer(sections_, lo + double(m) * table_step, key.heading, speed_, linear, true,
+                                    options_.fk_instantaneous);
       }
       cached = built;
       std::lock_guard lock(cache_->mutex);
@@ -779,7 +810,8 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
     }
   } else {
     for (std::size_t i = 0; i < comps.size(); ++i) {
-      const auto h = wave_transfer(sections_, comps[i].wave.omega, comps[i].heading, speed_, linear, true);
+      const auto h = wave_transfer(sections_, comps[i].wave.omega, comps[i].heading, speed_, linear, true,
+                                   options_.fk_instantaneous);
       for (std::size_t q = 0; q < quantities; ++q) c[q][i] = elevation[i] * h[q];
     }
   }
@@ -802,6 +834,25 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
     for (std::size_t k = 0; k < n; ++k) wave.zeta.push_back(synth(6 + nl + k));
     for (std::size_t k = 0; k < n; ++k) wave.slope.push_back(synth(6 + nl + n + k));
   }
+  if (options_.fk_instantaneous && !linear) {  // the incident-pressure series (modal_fk_instantaneous.hpp)
+    const bool lateral =
+        std::any_of(comps.begin(), comps.end(), [](const auto& p) { return std::sin(p.heading) != 0.0; });
+    const auto box = modal_fk::make_box(cache_->polygons, wave.zeta, wave.slope, sections_.vessel().hull.length,
+                                        options_.fk_depth_nodes, options_.fk_lateral_nodes, lateral);
+    const double rho_g = sections_.strip().rho() * sections_.strip().g();
+    wave.fk = modal_fk::synthesise(
+        box, rho_g, n, comps.size(), wave.half_step, wave.midpoints,
+        [&](std::size_t i, std::size_t k, std::span<Complex> h) {
+          modal_fk::transfer(box, comps[i].k, comps[i].heading, sections_.stations()[k].x, rho_g, h);
+          for (auto& v : h) v *= elevation[i];
+        },
+        [&](const std::vector<Complex>& coefficients) {
+          std::vector<double> out(grid.samples);
+          synthesizer.synthesize(encounter, coefficients, out);
+          for (std::size_t i = out.size(); i < needed; ++i) out.push_back(out[i - grid.fft_length]);
+          return out;
+        });
+  }
   wave.synthesis_seconds = seconds_since(start);
   auto result = integrate(wave, settings, outputs, workspace);
   for (auto* set : {&wave.global, &wave.loads, &wave.zeta, &wave.slope}) ws.give_back(*set);
@@ -817,7 +868,7 @@ SimulationResult ModalSimulator::run_regular(double amplitude, double omega, dou
   wave.half_step = 0.5 * settings.dt;
   const double we =
       spectra::encounter_frequency(omega, omega * omega / sections_.strip().g(), speed_, std::cos(heading));
-  const auto h = wave_transfer(sections_, omega, heading, speed_, settings.linear, false);
+  const auto h = wave_transfer(sections_, omega, heading, speed_, settings.linear, false, options_.fk_instantaneous);
   const std::size_t samples = 2 * static_cast<std::size_t>(std::llround(settings.duration / settings.dt)) + 5;
   const std::size_t n = sections_.stations().size(), nl = 5 * sections_.cuts().size();
   auto series = [&](std::size_t q) {
@@ -832,6 +883,23 @@ SimulationResult ModalSimulator::run_regular(double amplitude, double omega, dou
   {
     for (std::size_t k = 0; k < n; ++k) wave.zeta.push_back(series(6 + nl + k));
     for (std::size_t k = 0; k < n; ++k) wave.slope.push_back(series(6 + nl + n + k));
+  }
+  if (options_.fk_instantaneous && !settings.linear) {  // the incident-pressure series (modal_fk_instantaneous.hpp)
+    const auto box = modal_fk::make_box(cache_->polygons, wave.zeta, wave.slope, sections_.vessel().hull.length,
+                                        options_.fk_depth_nodes, options_.fk_lateral_nodes, std::sin(heading) != 0.0);
+    const double rho_g = sections_.strip().rho() * sections_.strip().g(), k = omega * omega / sections_.strip().g();
+    wave.fk = modal_fk::synthesise(
+        box, rho_g, n, 1, wave.half_step, false,
+        [&](std::size_t, std::size_t s, std::span<Complex> coefficients) {
+          modal_fk::transfer(box, k, heading, sections_.stations()[s].x, rho_g, coefficients);
+        },
+        [&](const std::vector<Complex>& coefficient) {
+          std::vector<double> out(samples);
+          for (std::size_t j = 0; j < samples; ++j) {
+            out[j] = std::real(amplitude * coefficient[0] * std::exp(Complex(0.0, we * wave.half_step * double(j))));
+          }
+          return out;
+        });
   }
   wave.synthesis_seconds = seconds_since(start);
   return integrate(wave, settings, outputs, workspace);
@@ -865,6 +933,7 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
                       wave.half_step, wave.midpoints, settings.ramp, memory_outputs);
   const bool want_energy = std::any_of(specs.begin(), specs.end(), [](const OutputSpec& s) { return s.energy >= 0; });
   model.set_dynamics(options_.large_angle_dynamics, want_energy);
+  if (options_.fk_instantaneous && !settings.linear) model.set_fk(&wave.fk);
   MemoryConvolution memory;
   if (!memory_kernels.empty()) {
     if (options_.direct_sum) {
@@ -1031,7 +1100,7 @@ std::array<double, 6> ModalSimulator::restoring_load(const std::array<double, 6>
     d[k].fill(Complex{});
     if (st[k].solver < 0) continue;
     // The dynamic FK part of the nonlinear model's wave force (wave_transfer without the diffraction).
-    const Vector3cd fk = w.froude_krylov - w.hydrostatic;
+    const Vector3cd fk = dynamic_froude_krylov(sections_, k, w);
     d[k][5] = fk(0), d[k][6] = fk(1), d[k][7] = fk(2), d[k][8] = w.surge_moment, d[k][12] = w.surge;
   }
   // The model's own force routine at t = 0 with the wave frozen (ramp 0: fully on).

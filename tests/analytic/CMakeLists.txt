@@ -41,3 +41,4 @@ seaway_add_test(test_modal_submergence LABEL analytic SOURCES test_modal_submerg
 seaway_add_test(test_modal_static_moment LABEL analytic SOURCES test_modal_static_moment.cpp LIBS seaway::engine)
 seaway_add_test(test_modal_large_angle LABEL analytic SOURCES test_modal_large_angle.cpp LIBS seaway::engine)
 seaway_add_test(test_modal_ikeda_speed LABEL analytic SOURCES test_modal_ikeda_speed.cpp LIBS seaway::engine)
+seaway_add_test(test_modal_fk_instantaneous LABEL analytic SOURCES test_modal_fk_instantaneous.cpp LIBS seaway::engine)

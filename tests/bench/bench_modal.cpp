@@ -67,9 +67,11 @@ int main(int argc, char** argv) {
   int realizations = 1;
   bool with_direct = true;  // --no-direct: skip the direct-sum row (for profiling the other two)
   bool with_linear = true;  // --no-linear: skip the --linear row
+  bool with_fk = false;     // --fk-instantaneous: add the rows of the FK option on the instantaneous contour
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--no-direct") == 0) with_direct = false;
     if (std::strcmp(argv[i], "--no-linear") == 0) with_linear = false;
+    if (std::strcmp(argv[i], "--fk-instantaneous") == 0) with_fk = true;
     if (i + 1 == argc) break;
     if (std::strcmp(argv[i], "--duration") == 0) duration = std::stod(argv[i + 1]);
     if (std::strcmp(argv[i], "--realizations") == 0) realizations = std::stoi(argv[i + 1]);
@@ -109,6 +111,16 @@ int main(int argc, char** argv) {
     const auto linear = measure(sim, sea, settings, realizations);
     print("linear, partitioned FFT", linear);
     settings.linear = false;
+  }
+  if (with_fk) {  // the FK option on the instantaneous contour (docs/time_domain.md), head seas and 150°
+    engine::ModalSimulatorOptions fk_options;
+    fk_options.fk_instantaneous = true;
+    const engine::ModalSimulator fk(vessel, speed, fk_options);
+    print("weakly nonlinear, FK on the instantaneous contour", measure(fk, sea, settings, realizations));
+    engine::SeaCase oblique = sea;
+    oblique.heading = 150.0 * std::numbers::pi / 180.0;
+    print("weakly nonlinear, 150 deg", measure(sim, oblique, settings, realizations));
+    print("weakly nonlinear, 150 deg, FK on the instantaneous contour", measure(fk, oblique, settings, realizations));
   }
   if (!with_direct) return 0;
   const auto summed = measure(direct, sea, settings, realizations);

@@ -141,7 +141,8 @@ TEST_F(CampaignCache, TheStoredBlobRestoresEveryNumberItWasBuiltFrom) {
     (void)ModalSectionsCodec::decode(other_format, vessel, {});
     ADD_FAILURE() << "a blob of format 7 was read";
   } catch (const CorruptCacheError& error) {
-    EXPECT_STREQ(error.what(), "blob format 7, this seaway reads 1");
+    EXPECT_EQ(std::string(error.what()),
+              "blob format 7, this seaway reads " + std::to_string(seaway::engine::modal_cache_format));
   }
   // A blob of another vessel (fewer stations) does not fit.
   auto coarse_spec = vessel_spec;

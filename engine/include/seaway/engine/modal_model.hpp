@@ -191,6 +191,13 @@ struct ModalSimulatorOptions {
   /// Nonlinear model: the rigid-body mass matrix M_rb(q) and the Coriolis/gyroscopic terms c(q, q̇) of the
   /// Euler-angle coordinates (rigid_body.hpp); false: the constant small-angle mass matrix (as --linear).
   bool large_angle_dynamics = true;
+  /// Nonlinear model: the dynamic Froude–Krylov pressure integrated over each station's instantaneous wetted
+  /// contour (clipped at the local incident surface) instead of its mean-contour transfer function; the
+  /// diffraction stays. Slower, for verification (issue 5; docs/time_domain.md "Froude–Krylov on the
+  /// instantaneous contour"). No effect with RunSettings::linear (the CLI refuses both).
+  bool fk_instantaneous = false;
+  std::size_t fk_depth_nodes = 10;   ///< Chebyshev nodes of the incident pressure in depth [-]
+  std::size_t fk_lateral_nodes = 6;  ///< across the station [-] (1 in long-crested head and following seas)
 };
 
 /// Wall-time split of the last run() of a workspace [s].

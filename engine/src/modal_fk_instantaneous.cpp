@@ -1,0 +1,212 @@
+// The Froude–Krylov option on the instantaneous contour (modal_fk_instantaneous.hpp).
+#include "modal_fk_instantaneous.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace seaway::engine::modal_fk {
+
+namespace {
+
+using Complex = std::complex<double>;
+
+// x(t) at stage index j, the sampling rule of the model's other wave series (ModalSimulator::Wave): every
+// half step, or every full step with the 4-point Lagrange midpoint (−x_{n−1} + 9 x_n + 9 x_{n+1} − x_{n+2})/16.
+double at(const std::vector<double>& x, std::size_t j, bool midpoints) {
+  if (x.empty()) return 0.0;
+  if (!midpoints) return j < x.size() ? x[j] : 0.0;
+  const std::size_t n = j / 2;
+  if (j % 2 == 0) return n < x.size() ? x[n] : 0.0;
+  if (n + 2 >= x.size()) return n + 1 < x.size() ? 0.5 * (x[n] + x[n + 1]) : 0.0;
+  if (n == 0) return (3.0 * x[0] + 6.0 * x[1] - x[2]) / 8.0;
+  return (-x[n - 1] + 9.0 * (x[n] + x[n + 1]) - x[n + 2]) / 16.0;
+}
+
+// Discrete Chebyshev transform on the N first-kind nodes x_p = cos(π (p + ½)/N): f ≈ Σ_m c_m T_m(x) interpolates
+// f at the nodes (Press et al., Numerical Recipes, 3rd ed., §5.8, eq. 5.8.7).
+template <typename T, typename F>
+void chebyshev(std::size_t n, F f, T* out) {
+  const double pi = std::numbers::pi;
+  std::vector<T> values(n);
+  for (std::size_t p = 0; p < n; ++p) values[p] = f(std::cos(pi * (double(p) + 0.5) / double(n)));
+  for (std::size_t m = 0; m < n; ++m) {
+    T sum{};
+    for (std::size_t p = 0; p < n; ++p) sum += values[p] * std::cos(pi * double(m) * (double(p) + 0.5) / double(n));
+    out[m] = sum * (m == 0 ? 1.0 / double(n) : 2.0 / double(n));
+  }
+}
+
+// Σ_m Σ_n c_mn T_m(ẑ) T_n(ŷ) at earth (y, z); tz, ty: scratch of n_z and n_y values.
+double evaluate(const PressureBox& box, const double* c, double y, double z, double* tz, double* ty) {
+  const double zc = 0.5 * (box.z_lo + box.z_hi), zh = 0.5 * (box.z_hi - box.z_lo);
+  const double sz = (z - zc) / zh, sy = y / box.y_half;
+  tz[0] = 1.0, ty[0] = 1.0;
+  if (box.nz > 1) tz[1] = sz;
+  if (box.ny > 1) ty[1] = sy;
+  for (std::size_t m = 2; m < box.nz; ++m) tz[m] = 2.0 * sz * tz[m - 1] - tz[m - 2];
+  for (std::size_t n = 2; n < box.ny; ++n) ty[n] = 2.0 * sy * ty[n - 1] - ty[n - 2];
+  double sum = 0;
+  for (std::size_t m = 0; m < box.nz; ++m) {
+    double row = 0;
+    for (std::size_t n = 0; n < box.ny; ++n) row += c[m * box.ny + n] * ty[n];
+    sum += row * tz[m];
+  }
+  return sum;
+}
+
+}  // namespace
+
+PressureBox make_box(const std::vector<modal_detail::ClipPolygon>& polygons,
+                     const std::vector<std::vector<double>>& zeta, const std::vector<std::vector<double>>& slope,
+                     double length, std::size_t nz, std::size_t ny, bool lateral) {
+  double deepest = 0, widest = 0;
+  for (const auto& polygon : polygons) {
+    for (const auto& p : polygon.points) {
+      widest = std::max(widest, std::abs(p.x()));
+      if (p.y() <= 0.0) deepest = std::max(deepest, p.norm());
+    }
+  }
+  const double margin = 2.0 + 0.025 * length;
+  PressureBox box;
+  box.y_half = widest + margin;
+  double crest = 0;
+  for (std::size_t k = 0; k < zeta.size(); ++k) {
+    for (std::size_t j = 0; j < zeta[k].size(); ++j) {
+      const double s = k < slope.size() && j < slope[k].size() ? std::abs(slope[k][j]) : 0.0;
+      crest = std::max(crest, std::abs(zeta[k][j]) + s * box.y_half);
+    }
+  }
+  box.z_lo = -(deepest + margin);
+  box.z_hi = crest + 0.25;
+  box.nz = std::max<std::size_t>(nz, 1);
+  box.ny = lateral ? std::max<std::size_t>(ny, 1) : 1;
+  return box;
+}
+
+void transfer(const PressureBox& box, double k, double beta, double x, double rho_g, std::span<Complex> out) {
+  const double zc = 0.5 * (box.z_lo + box.z_hi), zh = 0.5 * (box.z_hi - box.z_lo);
+  std::vector<double> cz(box.nz);
+  std::vector<Complex> cy(box.ny);
+  chebyshev(
+      box.nz, [&](double s) { return std::exp(k * (zc + zh * s)); }, cz.data());
+  const double kappa = k * std::sin(beta);
+  if (box.ny == 1) {
+    cy[0] = 1.0;  // no lateral variation (head or following seas)
+  } else {
+    chebyshev(
+        box.ny, [&](double s) { return std::exp(Complex(0.0, -kappa * box.y_half * s)); }, cy.data());
+  }
+  const Complex phase = rho_g * std::exp(Complex(0.0, -k * x * std::cos(beta)));
+  for (std::size_t m = 0; m < box.nz; ++m) {
+    for (std::size_t n = 0; n < box.ny; ++n) out[m * box.ny + n] = phase * cz[m] * cy[n];
+  }
+}
+
+double pressure(const PressureSeries& p, std::size_t k, std::size_t j, double r, double y, double z) {
+  std::vector<double> c(p.box.nz * p.box.ny);
+  for (std::size_t q = 0; q < c.size(); ++q) c[q] = r * at(p.series[k][q], j, p.midpoints);
+  std::vector<double> tz(p.box.nz), ty(p.box.ny);
+  return evaluate(p.box, c.data(), y, z, tz.data(), ty.data());
+}
+
+StationFk station_load(const PressureSeries& p, std::size_t k, const modal_detail::ClipPolygon& polygon, double x,
+                       double r, std::size_t j, const Eigen::Matrix<double, 6, 1>& eta, const Eigen::Matrix3d& rot,
+                       const Eigen::Vector2d& normal, double level) {
+  StationFk out;
+  const auto& pts = polygon.points;
+  const std::size_t nv = pts.size();
+  const auto& box = p.box;
+  const std::size_t nq = box.nz * box.ny;
+  // The coefficients at this stage, once per station.
+  thread_local std::vector<double> c;
+  c.resize(nq);
+  bool any = false;
+  for (std::size_t q = 0; q < nq; ++q) {
+    c[q] = r * at(p.series[k][q], j, p.midpoints);
+    any = any || c[q] != 0.0;
+  }
+  thread_local std::vector<double> tz, ty;
+  tz.resize(box.nz), ty.resize(box.ny);
+  const auto dynamic = [&](const Eigen::Vector3d& rel) {
+    return any ? evaluate(box, c.data(), eta(1) + rel.y(), eta(2) + rel.z(), tz.data(), ty.data()) : 0.0;
+  };
+  const auto place = [&](const Eigen::Vector2d& q) -> Eigen::Vector3d {
+    return rot * Eigen::Vector3d(x, q.x(), q.y());
+  };
+  // 2-point Gauss–Legendre on [0, 1] (Abramowitz & Stegun 25.4.30).
+  const double g1 = 0.5 - 0.5 / std::sqrt(3.0), g2 = 0.5 + 0.5 / std::sqrt(3.0);
+  // One straight piece a → b of the wet region's counter-clockwise boundary with the pressure `head(rel)`:
+  // −∫ p n dl, n dl = R (0, Δz, −Δy) (outward).
+  const auto piece = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, auto head) {
+    const Eigen::Vector2d e = b - a;
+    const Eigen::Vector3d normal_length = rot * Eigen::Vector3d(0.0, e.y(), -e.x());
+    for (const double t : {g1, g2}) {
+      const Eigen::Vector3d rel = place(a + t * e);
+      const Eigen::Vector3d df = -(0.5 * head(rel)) * normal_length;
+      out.force += df;
+      out.moment += rel.cross(df);
+    }
+  };
+  thread_local std::vector<double> d;
+  thread_local std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> wet;  // wet pieces (start, end) in order
+  d.resize(nv);
+  wet.clear();
+  for (std::size_t v = 0; v < nv; ++v) d[v] = normal.dot(pts[v]) - level;
+  for (std::size_t v = 0; v < nv; ++v) {
+    const std::size_t w = (v + 1) % nv;
+    if (d[v] > 0.0 && d[w] > 0.0) continue;
+    const Eigen::Vector2d a = d[v] > 0.0 ? Eigen::Vector2d(pts[v] + d[v] / (d[v] - d[w]) * (pts[w] - pts[v])) : pts[v];
+    const Eigen::Vector2d b = d[w] > 0.0 ? Eigen::Vector2d(pts[v] + d[v] / (d[v] - d[w]) * (pts[w] - pts[v])) : pts[w];
+    if (a == b) continue;
+    wet.emplace_back(a, b);
+    if (any) piece(a, b, dynamic);
+  }
+  // The chords closing the wet pieces (from each piece's end to the next piece's start), with ρ g Z.
+  for (std::size_t q = 0; q < wet.size(); ++q) {
+    const Eigen::Vector2d& a = wet[q].second;
+    const Eigen::Vector2d& b = wet[(q + 1) % wet.size()].first;
+    if (a == b) continue;
+    piece(a, b, [&](const Eigen::Vector3d& rel) { return p.rho_g * (eta(2) + rel.z()); });
+  }
+  return out;
+}
+
+void add_to_density(const StationFk& f, double x, modal_detail::Density<double>& v) {
+  v[5] += f.force.y();
+  v[6] += f.force.z();
+  v[7] += f.moment.x();
+  v[8] += f.moment.y() + x * f.force.z();  // about the station point: global f5 = Σ w (−x v6 + v8) = Σ w M_y
+  v[12] += f.force.x();
+}
+
+void add_to_force(const StationFk& f, double w, double x, Eigen::Matrix<double, 6, 1>& force) {
+  force(0) += w * f.force.x();
+  force(1) += w * f.force.y();
+  force(2) += w * f.force.z();
+  force(3) += w * f.moment.x();
+  force(4) += w * f.moment.y();
+  force(5) += w * x * f.force.y();
+}
+
+PressureSeries synthesise(const PressureBox& box, double rho_g, std::size_t stations, std::size_t components,
+                          double half_step, bool midpoints,
+                          const std::function<void(std::size_t, std::size_t, std::span<Complex>)>& transfer_of,
+                          const std::function<std::vector<double>(const std::vector<Complex>&)>& synthesise_one) {
+  PressureSeries out;
+  out.box = box, out.rho_g = rho_g, out.half_step = half_step, out.midpoints = midpoints;
+  const std::size_t nq = box.nz * box.ny;
+  out.series.resize(stations);
+  std::vector<std::vector<Complex>> c(nq, std::vector<Complex>(components));
+  std::vector<Complex> one(nq);
+  for (std::size_t k = 0; k < stations; ++k) {
+    for (std::size_t i = 0; i < components; ++i) {
+      transfer_of(i, k, one);
+      for (std::size_t q = 0; q < nq; ++q) c[q][i] = one[q];
+    }
+    for (std::size_t q = 0; q < nq; ++q) out.series[k].push_back(synthesise_one(c[q]));
+  }
+  return out;
+}
+
+}  // namespace seaway::engine::modal_fk
