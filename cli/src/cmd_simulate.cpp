@@ -38,6 +38,7 @@ struct SimulateArgs {
   std::string capsize_angle = "60", kernel_gate = "0.02", initial_roll = "0";
   std::vector<std::string> outputs;
   std::string command_line;  // for the replay line of a failure
+  bool submergence_correction = false;  // modal model: β′ of seed 000 eq. 39e
 };
 
 double positive(const std::string& text, const std::string& key, const std::string& unit) {
@@ -213,6 +214,7 @@ void run_modal(const SimulateArgs& args, Context& ctx) {
                      "|roll| < capsize angle = " + args.capsize_angle + " deg");
   }
   options.initial[3] = roll0 * std::numbers::pi / 180.0;  // η4 at t = 0 (decay and parametric-roll starts)
+  options.submergence_correction = args.submergence_correction;  // off with --linear (every nonlinear part off)
   const engine::ModalSimulator sim(vessel, speed, options);
   const std::vector<std::string> outputs = args.outputs.empty() ? sim.default_outputs() : args.outputs;
   sim.check(settings, outputs);
@@ -357,6 +359,9 @@ void add_simulate_command(CLI::App& app, CommandList& commands) {
   cmd->add_option("--kernel-gate", args->kernel_gate,
                   "modal model: largest RMS relative error of a station kernel's rebuilt damping")
       ->capture_default_str();
+  cmd->add_flag("--submergence-correction", args->submergence_correction,
+                "modal model: modal amplitudes corrected by the wetted/mean shape-function norms (seed 000 eq. 39e); "
+                "off with --linear");
   commands.push_back({cmd, [args, cmd](Context& ctx) {
                         std::string line = "seaway simulate";
                         for (const auto* option : cmd->get_options()) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <numbers>
@@ -12,6 +13,7 @@
 #include <utility>
 
 #include "modal_internal.hpp"
+#include "modal_submergence_force.hpp"
 #include "seaway/engine/hydrostatics.hpp"
 #include "seaway/engine/integrator.hpp"
 #include "seaway/engine/modal_model.hpp"
@@ -144,6 +146,7 @@ struct WaveTableKey {
   double heading = 0, lo = 0;
   std::size_t nodes = 0;
   bool linear = false;
+  bool betas = false;  // with the station modal amplitudes β_w (submergence correction)
   bool operator==(const WaveTableKey&) const = default;
 };
 
@@ -155,6 +158,7 @@ struct ModalSimulator::Cache {
   // The last kWaveTables tables built, oldest first.
   static constexpr std::size_t kWaveTables = 8;
   std::vector<std::pair<WaveTableKey, std::shared_ptr<const WaveTable>>> wave_tables;
+  std::vector<modal_detail::StationShapeNorms> norms;  // per station (submergence correction only)
 };
 
 // The wave inputs of one run before the ramp, sampled every `step` from t = 0: dt/2 (regular waves, exact)
@@ -167,6 +171,7 @@ struct ModalSimulator::Wave {
   std::vector<std::vector<double>> loads;   // 5 per cut
   std::vector<std::vector<double>> zeta;    // per station (nonlinear only)
   std::vector<std::vector<double>> slope;   // per station ∂ζ/∂y (nonlinear only)
+  std::vector<std::vector<double>> beta;    // β_w per station and mode, 3k + l (submergence correction only)
   double synthesis_seconds = 0;
 };
 
@@ -176,12 +181,12 @@ namespace {
 // station. In the nonlinear model the FK term is the dynamic part only (the clipped hydrostatics carries
 // ρ g ζ on the mean contour itself).
 std::vector<Complex> wave_transfer(const ModalSections& s, double omega, double beta, double speed, bool linear,
-                                   bool interpolated) {
+                                   bool interpolated, bool betas = false) {
   const auto& st = s.stations();
   const std::size_t n = st.size();
   const double g = s.strip().g();
   const double we = spectra::encounter_frequency(omega, omega * omega / g, speed, std::cos(beta));
-  std::vector<Complex> out(6 + 5 * s.cuts().size() + 2 * n, Complex{});
+  std::vector<Complex> out(6 + 5 * s.cuts().size() + 2 * n + (betas ? 3 * n : 0), Complex{});
   if (we == 0.0) return out;
   const Complex iw(0.0, we);
   std::vector<Density<Complex>> d(n);
@@ -191,6 +196,7 @@ std::vector<Complex> wave_transfer(const ModalSections& s, double omega, double 
     v.fill(Complex{});
     out[6 + 5 * s.cuts().size() + k] = w.elevation;
     out[6 + 5 * s.cuts().size() + n + k] = w.slope;
+    for (std::size_t l = 0; betas && l < 3; ++l) out[6 + 5 * s.cuts().size() + 2 * n + 3 * k + l] = w.beta(Eigen::Index(l));
     if (st[k].solver < 0) continue;
     const Matrix3cd z = interpolated ? s.impedance_interpolated(k, we) : s.impedance(k, we);
     const Vector3cd h = -z * w.beta, p = z * w.beta / iw;
@@ -252,7 +258,22 @@ class ModalDynamics final : public DynamicModel {
     hints_.resize(s.stations().size());
   }
 
-  [[nodiscard]] std::size_t state_size() const override { return track_work_ ? 19 : 18; }
+  [[nodiscard]] std::size_t state_size() const override {
+    return (track_work_ ? 19 : 18) + (sub_ ? sub_->states() : 0);
+  }
+  // Submergence correction (modal_submergence_force.hpp): its states follow ours, its memory inputs and
+  // outputs follow kInputs and the `memory_outputs` of the constructor. Call after set_dynamics().
+  void set_submergence(const modal_detail::SubmergenceForce* sub) {
+    sub_ = sub;
+    sub_state_ = track_work_ ? 19 : 18;
+    sub_mass_ = s_.mass() + s_.added_mass_infinite();
+  }
+  [[nodiscard]] std::span<const double> sub_extra(std::span<const double> state) const {
+    return state.subspan(sub_state_);
+  }
+  [[nodiscard]] std::span<const double> sub_memory(std::span<const double> memory) const {
+    return memory.empty() ? memory : memory.subspan(memory_outputs_);
+  }
 
   // Large-angle rigid-body dynamics (nonlinear model; docs/time_domain.md "Large-angle rigid-body dynamics"):
   // (M_rb(q) + M_added) q̈ = Q − c(q, q̇), the moments mapped by Wᵀ; `track_work` adds state 18, the work of
@@ -272,11 +293,14 @@ class ModalDynamics final : public DynamicModel {
     return rigid_body_terms(body_, EulerAngles(state[3], state[4], state[5]), vel).kinetic_energy +
            0.5 * vel.dot(added_mass_ * vel);
   }
-  [[nodiscard]] std::size_t memory_inputs() const override { return kInputs; }
+  [[nodiscard]] std::size_t memory_inputs() const override { return kInputs + (sub_ ? sub_->inputs() : 0); }
   // The six generalised memory forces, then (when the loads are convolved in the same engine) the loads'.
-  [[nodiscard]] std::size_t memory_outputs() const override { return memory_outputs_; }
+  [[nodiscard]] std::size_t memory_outputs() const override {
+    return memory_outputs_ + (sub_ ? sub_->outputs() : 0);
+  }
   void memory_input(std::span<const double> state, std::span<double> input) const override {
     for (std::size_t i = 0; i < 6; ++i) input[i] = state[6 + i], input[6 + i] = state[i], input[12 + i] = state[12 + i];
+    if (sub_) sub_->memory_input(state, sub_extra(state), input.subspan(kInputs));
   }
   void derivative(double t, std::span<const double> state, std::span<const double> memory,
                   std::span<double> rates) const override {
@@ -286,6 +310,7 @@ class ModalDynamics final : public DynamicModel {
       rates[i] = state[6 + i], rates[6 + i] = acc(Eigen::Index(i)), rates[12 + i] = state[i];
     }
     if (track_work_) rates[18] = work_rate_;
+    if (sub_) sub_->rates(state, sub_extra(state), rates.subspan(sub_state_));
   }
 
   // η̈ at t, with the station densities (without the memory and wave parts) left in densities().
@@ -399,11 +424,13 @@ class ModalDynamics final : public DynamicModel {
     for (std::size_t i = 0; i < 6; ++i) {
       force(Eigen::Index(i)) += r * sample(global_[i], j, midpoints_) + (memory.empty() ? 0.0 : memory[i]);
     }
+    if (sub_) sub_->add_force(state, sub_extra(state), sub_memory(memory), force);
     // The restraints act on the coordinates themselves (generalised forces, conservative springs).
     const Eigen::Matrix<double, 6, 1> restraint = restraint_ * eta + s_.restraint_damping() * vel;
     if (!large_angle_) {
       force -= restraint;
       acc = inverse_mass_ * force;
+      if (sub_) sub_->correct_acceleration(sub_mass_, acc);
       if (track_work_) {  // the position-proportional forces (springs, linear restoring) count as conservative
         Eigen::Matrix<double, 6, 1> nc = force - conservative + restraint_ * eta;
         if (linear_) nc -= linear_matrix_.leftCols<6>() * eta;
@@ -415,6 +442,7 @@ class ModalDynamics final : public DynamicModel {
       Eigen::Matrix<double, 6, 1> q;
       q << force.head<3>(), w.transpose() * force.tail<3>();
       acc = (terms.mass + added_mass_).llt().solve(q - restraint - terms.coriolis);
+      if (sub_) sub_->correct_acceleration(terms.mass + added_mass_, acc);
       if (track_work_) {
         const Eigen::Matrix<double, 6, 1> nc = force - conservative;
         work_rate_ = nc.head<3>().dot(vel.head<3>()) + nc.tail<3>().dot(w * vel.tail<3>()) -
@@ -448,6 +476,11 @@ class ModalDynamics final : public DynamicModel {
     }
     return d_;
   }
+  // The submergence correction's densities at the state of the last densities_with() (outputs).
+  void add_submergence_densities(std::span<const double> state, std::span<const double> memory,
+                                 const Eigen::Matrix<double, 6, 1>& acc) const {
+    sub_->add_densities(state, sub_extra(state), sub_memory(memory), acc, d_);
+  }
 
   // The split of the time, measured on the steps with timed_ set (every kTimingStride-th step of integrate(): the clock
   // reads of every stage would cost about 0.03 s per hour).
@@ -472,6 +505,9 @@ class ModalDynamics final : public DynamicModel {
   Eigen::Matrix<double, 6, 6> inverse_mass_;
   Matrix6d restraint_;
   std::size_t memory_outputs_;
+  const modal_detail::SubmergenceForce* sub_ = nullptr;
+  std::size_t sub_state_ = 0;
+  Eigen::Matrix<double, 6, 6> sub_mass_ = Eigen::Matrix<double, 6, 6>::Zero();  // M + μ_total (constant)
   Eigen::Matrix<double, 6, 12> linear_matrix_ = Eigen::Matrix<double, 6, 12>::Zero();
   mutable std::vector<Density<double>> d_;
   mutable std::vector<modal_detail::ClipHint> hints_;  // per station: where the next clip's search starts
@@ -525,6 +561,7 @@ ModalSimulator::ModalSimulator(ModalSections sections, double speed, const Modal
     cache_->polygons.push_back(modal_detail::prepare_polygon(section_polygon(station.contour)));
   }
   if (options_.initial.size() != 12) options_.initial.assign(12, 0.0);
+  if (options_.submergence_correction) cache_->norms = modal_detail::station_shape_norms(vessel);
   for (const auto& [name, value] : still_water_loads()) still_water_.push_back(value);
 }
 
@@ -733,7 +770,8 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
   const spectra::EncounterSea encounter(sea.realization, speed_, sea.heading, environment, grid, "--");
   const auto elevation = spectra::wave_coefficients(encounter, spectra::WaveQuantity::elevation, {});
   const std::size_t n = sections_.stations().size(), nl = 5 * sections_.cuts().size();
-  const std::size_t quantities = 6 + nl + (want_surface ? 2 * n : 0);
+  const bool betas = options_.submergence_correction && !linear;  // station β_w series (submergence correction)
+  const std::size_t quantities = 6 + nl + (want_surface ? 2 * n : 0) + (betas ? 3 * n : 0);
   auto& c = ws.coefficients;
   c.resize(quantities);
   for (auto& cq : c) cq.resize(elevation.size());
@@ -748,7 +786,7 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
   const double lo = comps.empty() ? 0.0 : comps.front().wave.omega, hi = comps.empty() ? 0.0 : comps.back().wave.omega;
   const auto nodes = static_cast<std::size_t>(std::ceil((hi - lo) / table_step)) + 2;
   if (one_heading && 2 * nodes < comps.size()) {
-    const WaveTableKey key{comps.front().heading, lo, nodes, linear};
+    const WaveTableKey key{comps.front().heading, lo, nodes, linear, betas};
     std::shared_ptr<const WaveTable> cached;
     {
       std::lock_guard lock(cache_->mutex);
@@ -759,7 +797,7 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
     if (!cached) {
       auto built = std::make_shared<WaveTable>(nodes);
       for (std::size_t m = 0; m < nodes; ++m) {
-        (*built)[m] = wave_transfer(sections_, lo + double(m) * table_step, key.heading, speed_, linear, true);
+        (*built)[m] = wave_transfer(sections_, lo + double(m) * table_step, key.heading, speed_, linear, true, betas);
       }
       cached = built;
       std::lock_guard lock(cache_->mutex);
@@ -778,7 +816,7 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
     }
   } else {
     for (std::size_t i = 0; i < comps.size(); ++i) {
-      const auto h = wave_transfer(sections_, comps[i].wave.omega, comps[i].heading, speed_, linear, true);
+      const auto h = wave_transfer(sections_, comps[i].wave.omega, comps[i].heading, speed_, linear, true, betas);
       for (std::size_t q = 0; q < quantities; ++q) c[q][i] = elevation[i] * h[q];
     }
   }
@@ -801,9 +839,10 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
     for (std::size_t k = 0; k < n; ++k) wave.zeta.push_back(synth(6 + nl + k));
     for (std::size_t k = 0; k < n; ++k) wave.slope.push_back(synth(6 + nl + n + k));
   }
+  for (std::size_t q = 0; betas && q < 3 * n; ++q) wave.beta.push_back(synth(6 + nl + 2 * n + q));
   wave.synthesis_seconds = seconds_since(start);
   auto result = integrate(wave, settings, outputs, workspace);
-  for (auto* set : {&wave.global, &wave.loads, &wave.zeta, &wave.slope}) ws.give_back(*set);
+  for (auto* set : {&wave.global, &wave.loads, &wave.zeta, &wave.slope, &wave.beta}) ws.give_back(*set);
   return result;
 }
 
@@ -816,7 +855,8 @@ SimulationResult ModalSimulator::run_regular(double amplitude, double omega, dou
   wave.half_step = 0.5 * settings.dt;
   const double we =
       spectra::encounter_frequency(omega, omega * omega / sections_.strip().g(), speed_, std::cos(heading));
-  const auto h = wave_transfer(sections_, omega, heading, speed_, settings.linear, false);
+  const bool betas = options_.submergence_correction && !settings.linear;  // (submergence correction)
+  const auto h = wave_transfer(sections_, omega, heading, speed_, settings.linear, false, betas);
   const std::size_t samples = 2 * static_cast<std::size_t>(std::llround(settings.duration / settings.dt)) + 5;
   const std::size_t n = sections_.stations().size(), nl = 5 * sections_.cuts().size();
   auto series = [&](std::size_t q) {
@@ -832,6 +872,7 @@ SimulationResult ModalSimulator::run_regular(double amplitude, double omega, dou
     for (std::size_t k = 0; k < n; ++k) wave.zeta.push_back(series(6 + nl + k));
     for (std::size_t k = 0; k < n; ++k) wave.slope.push_back(series(6 + nl + n + k));
   }
+  for (std::size_t q = 0; betas && q < 3 * n; ++q) wave.beta.push_back(series(6 + nl + 2 * n + q));
   wave.synthesis_seconds = seconds_since(start);
   return integrate(wave, settings, outputs, workspace);
 }
@@ -864,12 +905,27 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
                       wave.half_step, wave.midpoints, settings.ramp, memory_outputs);
   const bool want_energy = std::any_of(specs.begin(), specs.end(), [](const OutputSpec& s) { return s.energy >= 0; });
   model.set_dynamics(options_.large_angle_dynamics, want_energy);
+  // Submergence correction: its per-station kernels appended to the engine's (inputs from kInputs, outputs
+  // from memory_outputs on; modal_submergence_force.hpp).
+  std::unique_ptr<modal_detail::SubmergenceForce> submergence;
+  std::vector<kernels::ConvolutionKernel> corrected_kernels;
+  if (options_.submergence_correction && !settings.linear) {
+    submergence = std::make_unique<modal_detail::SubmergenceForce>(
+        sections_, cache_->norms, speed_, wave.beta, wave.zeta, wave.slope, wave.half_step, wave.midpoints,
+        settings.ramp, options_.submergence_unit_factors);
+    model.set_submergence(submergence.get());
+    corrected_kernels = memory_kernels;
+    auto extra = submergence->kernels(*station_kernels(settings.dt), kInputs, memory_outputs);
+    std::move(extra.begin(), extra.end(), std::back_inserter(corrected_kernels));
+  }
+  const auto& engine_kernels = submergence ? corrected_kernels : memory_kernels;
   MemoryConvolution memory;
-  if (!memory_kernels.empty()) {
+  if (!engine_kernels.empty()) {
+    const std::size_t inputs = model.memory_inputs(), all_outputs = model.memory_outputs();
     if (options_.direct_sum) {
-      memory = MemoryConvolution(kernels::DirectConvolution(kInputs, memory_outputs, memory_kernels, settings.dt));
+      memory = MemoryConvolution(kernels::DirectConvolution(inputs, all_outputs, engine_kernels, settings.dt));
     } else {
-      memory = MemoryConvolution(kernels::PartitionedConvolution(kInputs, memory_outputs, memory_kernels, settings.dt));
+      memory = MemoryConvolution(kernels::PartitionedConvolution(inputs, all_outputs, engine_kernels, settings.dt));
     }
   }
   MemoryConvolution load_memory;
@@ -885,7 +941,8 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
   for (auto& s : result.series) s.reserve(steps + 1);
   std::vector<double> state(model.state_size(), 0.0);
   std::copy(options_.initial.begin(), options_.initial.end(), state.begin());
-  std::vector<double> y(memory_outputs, 0.0), u(kInputs, 0.0), saved(state.size()), loads(nl, 0.0), y_loads(nl, 0.0);
+  std::vector<double> y(model.memory_outputs(), 0.0), u(model.memory_inputs(), 0.0), saved(state.size()),
+      loads(nl, 0.0), y_loads(nl, 0.0);
   double conv_seconds = 0;
   constexpr std::size_t kTimingStride = 5;  // the split is measured on every 5th step and scaled (odd: the
   // convolution engine does its block work on steps n ≡ −1 mod 2^k, which an even stride would never sample)
@@ -933,6 +990,7 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
     model.fill_densities(t, saved, false);
     model.have_record_ = false;
     const auto& d = model.densities_with(acc);
+    if (submergence) model.add_submergence_densities(saved, y, acc);
     const double r = ramp_factor(t, settings.ramp);
     const auto j = static_cast<std::size_t>(std::llround(t / wave.half_step));
     if (need_loads) {

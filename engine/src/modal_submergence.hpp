@@ -37,10 +37,20 @@ class StationShapeNorms {
   /// β′_l / β_l = wetted_l / mean_l (seed 000 eq. 39e); 1 for a mode whose mean norm vanishes (roll of a
   /// circular section: N4 ≡ 0) or for a dry station.
   [[nodiscard]] std::array<double, 3> factors(const Eigen::Vector2d& normal, double level) const;
+  /// The norms as wetted(), and their time derivative when the line moves at normal_rate, level_rate [1/s, m/s]:
+  /// each crossing point c of a segment of unit direction e adds N_l²(c) (l̇ − ṅ·c) / |n·e| (the wet part
+  /// grows by the crossing's speed along the segment). The value equals wetted() bit for bit.
+  [[nodiscard]] ShapeNorms wetted(const Eigen::Vector2d& normal, double level, const Eigen::Vector2d& normal_rate,
+                                  double level_rate, ShapeNorms& rate) const;
+  /// 1 / mean_l, or 0 for a mode whose mean norm vanishes (factors() is then 1 and its rate 0).
+  [[nodiscard]] const std::array<double, 3>& inverse_mean() const { return inverse_mean_; }
 
  private:
   std::vector<Eigen::Vector2d> points_;  // starboard deck → keel → port deck (counter-clockwise, open)
+  std::vector<double> length_;           // per segment i → i + 1
+  std::vector<Eigen::Vector2d> unit_;    // its unit direction (0 for a zero-length segment)
   ShapeNorms mean_{};
+  std::array<double, 3> inverse_mean_{};
 };
 
 }  // namespace seaway::engine::modal_detail

@@ -40,3 +40,4 @@ seaway_add_test(test_ikeda_roll_damping LABEL analytic SOURCES test_ikeda_roll_d
 seaway_add_test(test_modal_submergence LABEL analytic SOURCES test_modal_submergence.cpp LIBS seaway::engine)
 seaway_add_test(test_modal_static_moment LABEL analytic SOURCES test_modal_static_moment.cpp LIBS seaway::engine)
 seaway_add_test(test_modal_large_angle LABEL analytic SOURCES test_modal_large_angle.cpp LIBS seaway::engine)
+seaway_add_test(test_modal_submergence_sim LABEL analytic SOURCES test_modal_submergence_sim.cpp LIBS seaway::engine)

@@ -180,6 +180,13 @@ struct ModalSimulatorOptions {
   /// Nonlinear model: the rigid-body mass matrix M_rb(q) and the Coriolis/gyroscopic terms c(q, q̇) of the
   /// Euler-angle coordinates (rigid_body.hpp); false: the constant small-angle mass matrix (as --linear).
   bool large_angle_dynamics = true;
+  /// Nonlinear model: the submergence correction β′ = f β of seed 000 eq. 39e per station and mode, f the
+  /// ratio of the shape function's squared norm on the instantaneous to the mean wetted contour, in every
+  /// scattering term (docs/time_domain.md "Submergence correction in the simulator"). Off by default (the
+  /// issue calls it optional); `--linear` switches it off.
+  bool submergence_correction = false;
+  /// Test hook: with submergence_correction, f ≡ 1 (the correction's machinery with β′ = β exactly).
+  bool submergence_unit_factors = false;
 };
 
 /// Wall-time split of the last run() of a workspace [s].
