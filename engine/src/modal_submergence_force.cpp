@@ -101,20 +101,34 @@ std::vector<kernels::ConvolutionKernel> SubmergenceForce::kernels(const std::vec
   const std::array<std::array<int, 3>, 5> entries{{{0, 0, 0}, {0, 2, 1}, {2, 0, 1}, {2, 2, 2}, {1, 1, 3}}};
   for (std::size_t k = 0; k < n_; ++k) {
     if (st[k].solver < 0) continue;
-    for (int part = 0; part < 2; ++part) {  // 0: h = −K̇*δ; 1: P = K̇*D (only at speed: P enters through U)
+    // 0: h = −K̇*δ; 1: P = (K − K(T))*δ, K(t) = ∫₀^t K̇ (the kernel module's K) and T its last
+    // time (only at speed: P enters through U).
+    for (int part = 0; part < 2; ++part) {
       if (part == 1 && speed_ == 0.0) continue;
-      const double sign = part == 0 ? -1.0 : 1.0;
       for (const auto& [a, b, e] : entries) {
-        const auto& kdot = station[k].entries[std::size_t(e)].kdot;
+        const auto& r = station[k].entries[std::size_t(e)];
+        const auto& kdot = r.kdot;
         std::vector<double> taps(kdot.size());
+        if (part == 0) {
+          for (std::size_t m = 0; m < kdot.size(); ++m) taps[m] = -kdot[m];
+        } else {
+          // K from the kernel module (its own transform of b'), or the trapezoidal integral of K̇.
+          double integral = 0;
+          for (std::size_t m = 0; m < kdot.size(); ++m) {
+            if (m > 0) integral += 0.5 * (r.t[m] - r.t[m - 1]) * (kdot[m - 1] + kdot[m]);
+            taps[m] = r.k.size() == kdot.size() ? r.k[m] : integral;
+          }
+          const double end = taps.empty() ? 0.0 : taps.back();
+          for (auto& v : taps) v -= end;
+        }
         double peak = 0;
-        for (std::size_t m = 0; m < kdot.size(); ++m) {
-          taps[m] = (m == 0 ? 0.5 : 1.0) * sign * kdot[m];  // trapezoidal rule at lag 0
+        for (std::size_t m = 0; m < taps.size(); ++m) {
+          if (m == 0) taps[m] *= 0.5;  // trapezoidal rule at lag 0
           peak = std::max(peak, std::abs(taps[m]));
         }
         if (peak == 0.0) continue;
-        const std::size_t block = std::size_t(part) * 3 * n_ + 3 * k;
-        out.push_back({output_offset + block + std::size_t(a), input_offset + block + std::size_t(b), std::move(taps)});
+        out.push_back({output_offset + std::size_t(part) * 3 * n_ + 3 * k + std::size_t(a),
+                       input_offset + 3 * k + std::size_t(b), std::move(taps)});
       }
     }
   }
@@ -189,20 +203,14 @@ void SubmergenceForce::memory_input(std::span<const double> state, std::span<con
                                     std::span<double> input) const {
   stage(state, extra);
   for (std::size_t k = 0; k < n_; ++k) {
-    for (std::size_t l = 0; l < 3; ++l) {
-      input[3 * k + l] = delta_[k][l];
-      input[3 * n_ + 3 * k + l] = extra[1 + 3 * k + l];
-    }
+    for (std::size_t l = 0; l < 3; ++l) input[3 * k + l] = delta_[k][l];
   }
 }
 
 void SubmergenceForce::rates(std::span<const double> state, std::span<const double> extra,
                              std::span<double> out) const {
-  stage(state, extra);
+  (void)state, (void)extra;
   out[0] = 1.0;
-  for (std::size_t k = 0; k < n_; ++k) {
-    for (std::size_t l = 0; l < 3; ++l) out[1 + 3 * k + l] = delta_[k][l];
-  }
 }
 
 void SubmergenceForce::add_force(std::span<const double> state, std::span<const double> extra,

@@ -8,9 +8,12 @@
 //   β′_kl = f_kl(t) β_kl,   f_kl = ∫_S N_l² dl / ∫_S0 N_l² dl   (39e, StationShapeNorms)
 // on the instantaneous wetted contour (the station hydrostatics' clip line). The scattering densities of
 // seed 000 eq. 36d with β′ in place of β are those of the uncorrected model plus, with δ = β′ − β = (f − 1)β,
-//   Δh_k = −μ_k δ̇_k − ∫K̇_k(t − τ) δ_k(τ) dτ,     ΔP_k = μ_k δ_k + ∫K̇_k(t − τ) D_k(τ) dτ,   D_k = ∫₀^t δ_k,
-//   δ̇ = ḟ β + (f − 1) β̇,   β̇ = J η̈ + U L η̇ + ṙ β_w + r β̇_w
-// (K*δ = K̇*D since K(0) = 0 and D(0) = 0). The η̈ part of −μ δ̇ is an added mass ΔM = Σ w Jᵀ μ diag(f − 1) J on
+//   Δh_k = −μ_k δ̇_k − ∫K̇_k(t − τ) δ_k(τ) dτ,     ΔP_k = μ_k δ_k + ∫(K_k(t − τ) − K_k(T)) δ_k(τ) dτ,
+//   δ̇ = ḟ β + (f − 1) β̇,   β̇ = J η̈ + U L η̇ + ṙ β_w + r β̇_w,
+// K(t) = ∫₀^t K̇ and T the kernels' last time. The part left out of ΔP, K(T)∫₀^t δ dτ ≈ b'(0)∫δ, is the
+// zero-frequency pole b'(0)/(iω) of the 2D sections (heave): it turns any mean of δ into a pitch moment growing
+// linearly with time (measured: the mean midship VBM drifts by 4 MN·m per hour at Fn 0.15), the same reason the
+// model leaves out U K*(L η) (docs/time_domain.md). The η̈ part of −μ δ̇ is an added mass ΔM = Σ w Jᵀ μ diag(f − 1) J on
 // the left; ḟ comes from the moving crossings of the clip line (StationShapeNorms::wetted with rates), ζ̇,
 // ∂ζ̇/∂y and β̇_w from 5-point differences of the synthesised series (error O((ω dt)⁴)). The memory parts run
 // through the model's convolution engine as extra inputs δ, D and per-station outputs; the densities go
@@ -48,11 +51,11 @@ class SubmergenceForce {
                    const std::vector<std::vector<double>>& slope, double half_step, bool midpoints, double ramp,
                    bool unit_factors);
 
-  /// Extra states: t [s], then D_kl = ∫δ_kl dt (3n).
-  [[nodiscard]] std::size_t states() const { return 1 + 3 * n_; }
-  /// Extra memory inputs: δ (3n) then D (3n).
-  [[nodiscard]] std::size_t inputs() const { return 6 * n_; }
-  /// Extra memory outputs: −K̇_k*δ_k (3n) then K̇_k*D_k (3n).
+  /// Extra state: the time t [s] (the memory inputs need it at every stage).
+  [[nodiscard]] std::size_t states() const { return 1; }
+  /// Extra memory inputs: δ_kl (3n).
+  [[nodiscard]] std::size_t inputs() const { return 3 * n_; }
+  /// Extra memory outputs: −K̇_k*δ_k (3n) then (K_k − K_k(T))*δ_k (3n).
   [[nodiscard]] std::size_t outputs() const { return 6 * n_; }
   /// The per-station kernels (trapezoidal half tap at lag 0, as the model's other kernels), indices offset.
   [[nodiscard]] std::vector<kernels::ConvolutionKernel> kernels(const std::vector<StationKernels>& station,

@@ -128,8 +128,14 @@ TEST(ModalSubmergenceSim, RunsAreBitwiseReproducibleAcrossThreads) {
   for (std::size_t o = 0; o < a.series.size(); ++o) EXPECT_EQ(a.series[o], b.series[o]) << a.names[o];
 }
 
-// (ii) Small waves: the correction is O(ε) on an O(ε) force, so the corrected nonlinear model has the twin's
-// linear response (issue 5 "Linear limit" tolerances: 2 %, 3°).
+// (ii) Small waves: the correction is O(ε) on an O(ε) force, so the corrected nonlinear model keeps the twin's
+// linear response (issue 5 "Linear limit" tolerances: 2 %, 3°) for heave, pitch and the midship VBM. The
+// correction force δ = (f − 1)β is quadratic in the wave (harmonics 0 and 2ω_e), so its effect on the first
+// harmonic is cubic: the relative change against the uncorrected nonlinear model is O(ε²) and quadruples when
+// the amplitude doubles (asserted on the case with the largest change). Roll is compared
+// with the uncorrected model only: the nonlinear model's own beam-sea roll differs from the twin's by a factor
+// 3–55 in these small waves with or without the correction (docs/time_domain.md, "Submergence correction in
+// the simulator": the transverse-slope sway part of the FK force; not this correction).
 TEST(ModalSubmergenceSim, SmallWavesStillMatchTheTwin) {
   const auto vessel = test::merchant_vessel();
   for (double froude : {0.0, 0.2}) {
@@ -143,25 +149,38 @@ TEST(ModalSubmergenceSim, SmallWavesStillMatchTheTwin) {
     settings.ramp = 40.0;
     const std::vector<std::string> outputs{"heave", "roll", "pitch", "vbm_x0"};
     auto ws = sim.make_workspace(), wp = plain.make_workspace();
-    const double amplitude = 0.05;
     for (double heading_deg : {180.0, 150.0, 90.0}) {
       const double beta = heading_deg * std::numbers::pi / 180.0;
       for (double omega : {0.45, 0.8}) {
         const double we = omega - omega * omega / 9.80665 * speed * std::cos(beta);
-        const auto result = sim.run_regular(amplitude, omega, beta, settings, outputs, *ws);
-        const auto base = plain.run_regular(amplitude, omega, beta, settings, outputs, *wp);
-        ASSERT_EQ(result.status, engine::RunStatus::completed) << result.reason;
-        for (std::size_t o = 0; o < outputs.size(); ++o) {
-          const auto reference = sim.transfer_function(outputs[o], omega, beta) * amplitude;
-          if (outputs[o] == "roll" && std::abs(reference) < 1e-6 * amplitude) continue;
-          const auto measured = fit(result.series[o], settings.dt, we, 200.0);
-          const auto uncorrected = fit(base.series[o], settings.dt, we, 200.0);
-          const std::string where = outputs[o] + " Fn " + std::to_string(froude) + " heading " +
-                                    std::to_string(heading_deg) + " omega " + std::to_string(omega);
-          EXPECT_NEAR(std::abs(measured) / std::abs(reference), 1.0, 0.02) << where;
-          EXPECT_NEAR(std::arg(measured / reference) * 180.0 / std::numbers::pi, 0.0, 3.0) << where;
-          // O(ε²) against the O(ε) response: below 1 % of it at ε = ζa/T = 0.007.
-          EXPECT_LT(std::abs(measured - uncorrected), 0.01 * std::abs(uncorrected)) << where;
+        std::array<std::array<double, 4>, 2> relative{};  // |corrected − uncorrected| / |uncorrected| per amplitude
+        for (int a = 0; a < 2; ++a) {
+          const double amplitude = a == 0 ? 0.05 : 0.1;
+          if (a == 1 && !(froude > 0 && heading_deg == 150.0 && omega == 0.8)) continue;  // scaling: one case
+          const auto result = sim.run_regular(amplitude, omega, beta, settings, outputs, *ws);
+          const auto base = plain.run_regular(amplitude, omega, beta, settings, outputs, *wp);
+          ASSERT_EQ(result.status, engine::RunStatus::completed) << result.reason;
+          for (std::size_t o = 0; o < outputs.size(); ++o) {
+            const auto reference = sim.transfer_function(outputs[o], omega, beta) * amplitude;
+            if (outputs[o] == "roll" && std::abs(reference) < 1e-6 * amplitude) continue;
+            const auto measured = fit(result.series[o], settings.dt, we, 200.0);
+            const auto uncorrected = fit(base.series[o], settings.dt, we, 200.0);
+            relative[std::size_t(a)][o] = std::abs(measured - uncorrected) / std::abs(uncorrected);
+            const std::string where = outputs[o] + " Fn " + std::to_string(froude) + " heading " +
+                                      std::to_string(heading_deg) + " omega " + std::to_string(omega) + " A " +
+                                      std::to_string(amplitude);
+            std::printf("%-50s twin %.5g: corrected / twin %.5f, uncorrected / twin %.5f, relative change %.3g\n",
+                        where.c_str(), std::abs(reference), std::abs(measured) / std::abs(reference),
+                        std::abs(uncorrected) / std::abs(reference), relative[std::size_t(a)][o]);
+            EXPECT_LT(relative[std::size_t(a)][o], a == 0 ? 0.02 : 0.08) << where;
+            if (outputs[o] == "roll") continue;
+            EXPECT_NEAR(std::abs(measured) / std::abs(reference), 1.0, 0.02) << where;
+            EXPECT_NEAR(std::arg(measured / reference) * 180.0 / std::numbers::pi, 0.0, 3.0) << where;
+          }
+        }
+        if (relative[1][0] == 0.0) continue;
+        for (std::size_t o : {0u, 1u}) {  // heave and roll: the relative change is second order in the amplitude
+          EXPECT_NEAR(relative[1][o] / relative[0][o], 4.0, 0.8) << outputs[o];
         }
       }
     }

@@ -5,7 +5,7 @@
 // synthesis, memory convolution, FK/hydrostatics and the rest: for the weakly nonlinear model, with
 // --linear, and with the convolution as a direct sum (and the ratio to the partitioned FFT engine).
 //
-//   build/tests/bench/bench_modal [--duration S] [--realizations N] [--no-direct]
+//   build/tests/bench/bench_modal [--duration S] [--realizations N] [--no-direct] [--submergence]
 
 #include <tbb/global_control.h>
 
@@ -67,9 +67,11 @@ int main(int argc, char** argv) {
   int realizations = 1;
   bool with_direct = true;  // --no-direct: skip the direct-sum row (for profiling the other two)
   bool with_linear = true;  // --no-linear: skip the --linear row
+  bool with_submergence = false;  // --submergence: add the row of the submergence-corrected model
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--no-direct") == 0) with_direct = false;
     if (std::strcmp(argv[i], "--no-linear") == 0) with_linear = false;
+    if (std::strcmp(argv[i], "--submergence") == 0) with_submergence = true;
     if (i + 1 == argc) break;
     if (std::strcmp(argv[i], "--duration") == 0) duration = std::stod(argv[i + 1]);
     if (std::strcmp(argv[i], "--realizations") == 0) realizations = std::stoi(argv[i + 1]);
@@ -104,6 +106,15 @@ int main(int argc, char** argv) {
   std::printf("construction (once per vessel and speed): %.3f s\n", construction);
   const auto nonlinear = measure(sim, sea, settings, realizations);
   print("weakly nonlinear, partitioned FFT", nonlinear);
+  if (with_submergence) {  // the submergence correction β′ (docs/time_domain.md), same sea and settings
+    engine::ModalSimulatorOptions corrected_options;
+    corrected_options.submergence_correction = true;
+    const engine::ModalSimulator corrected(vessel, speed, corrected_options);
+    const auto with_beta = measure(corrected, sea, settings, realizations);
+    print("weakly nonlinear + submergence correction", with_beta);
+    std::printf("submergence correction / weakly nonlinear: total %.2f, cpu %.2f\n",
+                with_beta.t.total / nonlinear.t.total, with_beta.cpu / nonlinear.cpu);
+  }
   if (with_linear) {
     settings.linear = true;
     const auto linear = measure(sim, sea, settings, realizations);
