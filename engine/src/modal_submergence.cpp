@@ -13,10 +13,19 @@ StationShapeNorms::StationShapeNorms(const SectionContour& contour) {
     if (p.y == 0.0 && &p == &pts.front()) continue;  // the keel point on the centre plane, once
     points_.emplace_back(p.y, p.z);
   }
+  prefix_.push_back({0.0, 0.0, 0.0});
   for (std::size_t i = 0; i + 1 < points_.size(); ++i) {
     const double length = (points_[i + 1] - points_[i]).norm();
     length_.push_back(length);
-    unit_.push_back(length == 0.0 ? Eigen::Vector2d::Zero() : Eigen::Vector2d((points_[i + 1] - points_[i]) / length));
+    const Eigen::Vector2d d =
+        length == 0.0 ? Eigen::Vector2d::Zero() : Eigen::Vector2d((points_[i + 1] - points_[i]) / length);
+    unit_.push_back(d);
+    // The whole segment's norms (see wetted()).
+    const double ny = d.y(), nz = -d.x();
+    const double u = points_[i].x() * nz - points_[i].y() * ny, v = points_[i + 1].x() * nz - points_[i + 1].y() * ny;
+    ShapeNorms next = prefix_.back();
+    next[0] += length * ny * ny, next[1] += length * nz * nz, next[2] += length * (u * u + u * v + v * v) / 3.0;
+    prefix_.push_back(next);
   }
   mean_ = wetted(Eigen::Vector2d(0.0, 1.0), 0.0);
   const double scale = mean_[0] + mean_[1];
@@ -33,16 +42,35 @@ ShapeNorms StationShapeNorms::wetted(const Eigen::Vector2d& normal, double level
                                      double level_rate, ShapeNorms& rate) const {
   ShapeNorms out{0.0, 0.0, 0.0};
   rate = {0.0, 0.0, 0.0};
-  for (std::size_t i = 0; i + 1 < points_.size(); ++i) {
+  // Runs of wholly wet segments are added from the prefix sums of the segments' whole norms; only the
+  // segments crossed by the line cost arithmetic.
+  const std::size_t segments = length_.size();
+  std::size_t run = segments;  // first segment of the current wet run (segments: none)
+  auto close_run = [&](std::size_t end) {
+    if (run == segments) return;
+    for (std::size_t l = 0; l < 3; ++l) out[l] += prefix_[end][l] - prefix_[run][l];
+    run = segments;
+  };
+  double da = normal.dot(points_[0]) - level;
+  for (std::size_t i = 0; i < segments; ++i) {
     const Eigen::Vector2d& pa = points_[i];
     const Eigen::Vector2d& pb = points_[i + 1];
+    const double db = normal.dot(pb) - level;
+    if (da <= 0.0 && db <= 0.0) {  // wet
+      if (run == segments) run = i;
+      da = db;
+      continue;
+    }
+    close_run(i);
+    const double d_a = da;
+    da = db;
+    if (d_a > 0.0 && db > 0.0) continue;  // dry
     if (length_[i] == 0.0) continue;
-    const double da = normal.dot(pa) - level, db = normal.dot(pb) - level;
-    if (da > 0.0 && db > 0.0) continue;  // dry
-    // The wet part of the segment is one sub-interval, since the distance is linear along it.
+    // Crossed: the wet part is one sub-interval, since the distance is linear along the segment.
     Eigen::Vector2d a = pa, b = pb;
-    if (da > 0.0) a = pa + (pb - pa) * (da / (da - db));
-    if (db > 0.0) b = pa + (pb - pa) * (da / (da - db));
+    const double cross = d_a / (d_a - db);
+    if (d_a > 0.0) a = pa + (pb - pa) * cross;
+    if (db > 0.0) b = pa + (pb - pa) * cross;
     const Eigen::Vector2d& d = unit_[i];
     const double ny = d.y(), nz = -d.x();  // outward (into the fluid) for the counter-clockwise order
     const double wet = (b - a).norm();
@@ -51,17 +79,18 @@ ShapeNorms StationShapeNorms::wetted(const Eigen::Vector2d& normal, double level
     out[0] += wet * ny * ny;
     out[1] += wet * nz * nz;
     out[2] += wet * (u * u + u * v + v * v) / 3.0;
-    if (da > 0.0 || db > 0.0) {  // one crossing c: the end a (entering) or b (leaving the water)
-      const Eigen::Vector2d& c = da > 0.0 ? a : b;
-      const double along = std::abs(normal.dot(d));
-      if (along == 0.0) continue;
-      const double speed = (level_rate - normal_rate.dot(c)) / along;
-      const double n4 = da > 0.0 ? u : v;
-      rate[0] += speed * ny * ny;
-      rate[1] += speed * nz * nz;
-      rate[2] += speed * n4 * n4;
-    }
+    // The crossing c (end a entering the water, or end b leaving it) moves along the segment at
+    // (l̇ − ṅ·c)/|n·e|.
+    const Eigen::Vector2d& c = d_a > 0.0 ? a : b;
+    const double along = std::abs(normal.dot(d));
+    if (along == 0.0) continue;
+    const double speed = (level_rate - normal_rate.dot(c)) / along;
+    const double n4 = d_a > 0.0 ? u : v;
+    rate[0] += speed * ny * ny;
+    rate[1] += speed * nz * nz;
+    rate[2] += speed * n4 * n4;
   }
+  close_run(segments);
   return out;
 }
 

@@ -30,7 +30,8 @@ class StationShapeNorms {
  public:
   /// `contour`: the half contour keel → deck (port side, y ≥ 0), mirrored to starboard.
   explicit StationShapeNorms(const SectionContour& contour);
-  /// The norms over the part of the hull contour where normal·(y, z) ≤ level (straight crossings).
+  /// The norms over the part of the hull contour where normal·(y, z) ≤ level (straight crossings); runs of
+  /// wholly wet segments from prefix sums, so the cost is one distance per contour point.
   [[nodiscard]] ShapeNorms wetted(const Eigen::Vector2d& normal, double level) const;
   /// The norms on the mean wetted contour (upright, z ≤ 0): wetted((0, 1), 0).
   [[nodiscard]] const ShapeNorms& mean() const { return mean_; }
@@ -49,6 +50,7 @@ class StationShapeNorms {
   std::vector<Eigen::Vector2d> points_;  // starboard deck → keel → port deck (counter-clockwise, open)
   std::vector<double> length_;           // per segment i → i + 1
   std::vector<Eigen::Vector2d> unit_;    // its unit direction (0 for a zero-length segment)
+  std::vector<ShapeNorms> prefix_;       // the whole norms of segments 0..i−1 (segments + 1 entries)
   ShapeNorms mean_{};
   std::array<double, 3> inverse_mean_{};
 };
