@@ -38,7 +38,8 @@ struct SimulateArgs {
   std::string capsize_angle = "60", kernel_gate = "0.02", initial_roll = "0";
   std::vector<std::string> outputs;
   std::string command_line;  // for the replay line of a failure
-  bool submergence_correction = false;  // modal model: β′ of seed 000 eq. 39e
+  // Modal model: the submergence correction β′ of seed 000 eq. 39e.
+  bool submergence_correction = false;
 };
 
 double positive(const std::string& text, const std::string& key, const std::string& unit) {
@@ -214,7 +215,8 @@ void run_modal(const SimulateArgs& args, Context& ctx) {
                      "|roll| < capsize angle = " + args.capsize_angle + " deg");
   }
   options.initial[3] = roll0 * std::numbers::pi / 180.0;  // η4 at t = 0 (decay and parametric-roll starts)
-  options.submergence_correction = args.submergence_correction;  // off with --linear (every nonlinear part off)
+  // The submergence correction; the simulator switches it off with --linear (every nonlinear part off).
+  options.submergence_correction = args.submergence_correction;
   const engine::ModalSimulator sim(vessel, speed, options);
   const std::vector<std::string> outputs = args.outputs.empty() ? sim.default_outputs() : args.outputs;
   sim.check(settings, outputs);

@@ -196,7 +196,9 @@ std::vector<Complex> wave_transfer(const ModalSections& s, double omega, double 
     v.fill(Complex{});
     out[6 + 5 * s.cuts().size() + k] = w.elevation;
     out[6 + 5 * s.cuts().size() + n + k] = w.slope;
-    for (std::size_t l = 0; betas && l < 3; ++l) out[6 + 5 * s.cuts().size() + 2 * n + 3 * k + l] = w.beta(Eigen::Index(l));
+    for (std::size_t l = 0; betas && l < 3; ++l) {
+      out[6 + 5 * s.cuts().size() + 2 * n + 3 * k + l] = w.beta(Eigen::Index(l));
+    }
     if (st[k].solver < 0) continue;
     const Matrix3cd z = interpolated ? s.impedance_interpolated(k, we) : s.impedance(k, we);
     const Vector3cd h = -z * w.beta, p = z * w.beta / iw;
@@ -295,9 +297,7 @@ class ModalDynamics final : public DynamicModel {
   }
   [[nodiscard]] std::size_t memory_inputs() const override { return kInputs + (sub_ ? sub_->inputs() : 0); }
   // The six generalised memory forces, then (when the loads are convolved in the same engine) the loads'.
-  [[nodiscard]] std::size_t memory_outputs() const override {
-    return memory_outputs_ + (sub_ ? sub_->outputs() : 0);
-  }
+  [[nodiscard]] std::size_t memory_outputs() const override { return memory_outputs_ + (sub_ ? sub_->outputs() : 0); }
   void memory_input(std::span<const double> state, std::span<double> input) const override {
     for (std::size_t i = 0; i < 6; ++i) input[i] = state[6 + i], input[6 + i] = state[i], input[12 + i] = state[12 + i];
     if (sub_) sub_->memory_input(state, sub_extra(state), input.subspan(kInputs));

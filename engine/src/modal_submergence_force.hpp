@@ -16,7 +16,7 @@
 // model leaves out U K*(L η) (docs/time_domain.md). The η̈ part of −μ δ̇ is an added mass ΔM = Σ w Jᵀ μ diag(f − 1) J on
 // the left; ḟ comes from the moving crossings of the clip line (StationShapeNorms::wetted with rates), ζ̇,
 // ∂ζ̇/∂y and β̇_w from 5-point differences of the synthesised series (error O((ω dt)⁴)). The memory parts run
-// through the model's convolution engine as extra inputs δ, D and per-station outputs; the densities go
+// through the model's convolution engine as extra inputs δ and per-station outputs; the densities go
 // through the same global-force and cut-load maps as every other station force, so the sectional loads are
 // consistent. Off: nothing of this exists (the model is unchanged bit for bit).
 

@@ -6,7 +6,7 @@
 //  (iii) in a steep beam sea the change of the first-harmonic response equals the first-order perturbation
 //       S(ω)⁻¹ ΔF₁ of the correction force ΔF evaluated in the test along the recorded uncorrected motion, with
 //       brute-force wetted norms (sub-chord sums), its own differences and a direct-sum memory;
-//  (iv) runs are bitwise reproducible across threads.
+//  (iv) runs are bitwise reproducible across threads; `--linear` switches the correction off.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -126,6 +126,23 @@ TEST(ModalSubmergenceSim, RunsAreBitwiseReproducibleAcrossThreads) {
   ASSERT_EQ(a.status, engine::RunStatus::completed) << a.reason;
   ASSERT_EQ(a.series.size(), b.series.size());
   for (std::size_t o = 0; o < a.series.size(); ++o) EXPECT_EQ(a.series[o], b.series[o]) << a.names[o];
+}
+
+// `--linear` switches every nonlinear part off (issue 5), the correction included: the same series with it on.
+TEST(ModalSubmergenceSim, LinearSwitchesItOff) {
+  const auto vessel = test::merchant_vessel(15, 0.05);
+  engine::ModalSimulatorOptions on;
+  on.submergence_correction = true;
+  const engine::ModalSimulator a(vessel, 4.0, {}), b(vessel, 4.0, on);
+  engine::RunSettings settings;
+  settings.dt = 0.05;
+  settings.duration = 40.0;
+  settings.linear = true;
+  const auto sea = oblique_sea(0.4);
+  auto wa = a.make_workspace(), wb = b.make_workspace();
+  const auto ra = a.run(sea, settings, {}, *wa), rb = b.run(sea, settings, {}, *wb);
+  ASSERT_EQ(ra.series.size(), rb.series.size());
+  for (std::size_t o = 0; o < ra.series.size(); ++o) EXPECT_EQ(ra.series[o], rb.series[o]) << ra.names[o];
 }
 
 // (ii) Small waves: the correction is O(ε) on an O(ε) force, so the corrected nonlinear model keeps the twin's

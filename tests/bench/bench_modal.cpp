@@ -67,7 +67,8 @@ int main(int argc, char** argv) {
   int realizations = 1;
   bool with_direct = true;  // --no-direct: skip the direct-sum row (for profiling the other two)
   bool with_linear = true;  // --no-linear: skip the --linear row
-  bool with_submergence = false;  // --submergence: add the row of the submergence-corrected model
+  // --submergence: add the row of the submergence-corrected model.
+  bool with_submergence = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--no-direct") == 0) with_direct = false;
     if (std::strcmp(argv[i], "--no-linear") == 0) with_linear = false;
