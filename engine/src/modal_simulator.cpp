@@ -300,7 +300,8 @@ class ModalDynamics final : public DynamicModel {
   [[nodiscard]] std::size_t memory_outputs() const override { return memory_outputs_ + (sub_ ? sub_->outputs() : 0); }
   void memory_input(std::span<const double> state, std::span<double> input) const override {
     for (std::size_t i = 0; i < 6; ++i) input[i] = state[6 + i], input[6 + i] = state[i], input[12 + i] = state[12 + i];
-    if (sub_) sub_->memory_input(state, sub_extra(state), input.subspan(kInputs));
+    if (sub_) [[unlikely]]
+      sub_->memory_input(state, sub_extra(state), input.subspan(kInputs));
   }
   void derivative(double t, std::span<const double> state, std::span<const double> memory,
                   std::span<double> rates) const override {
@@ -310,7 +311,8 @@ class ModalDynamics final : public DynamicModel {
       rates[i] = state[6 + i], rates[6 + i] = acc(Eigen::Index(i)), rates[12 + i] = state[i];
     }
     if (track_work_) rates[18] = work_rate_;
-    if (sub_) sub_->rates(state, sub_extra(state), rates.subspan(sub_state_));
+    if (sub_) [[unlikely]]
+      sub_->rates(state, sub_extra(state), rates.subspan(sub_state_));
   }
 
   // η̈ at t, with the station densities (without the memory and wave parts) left in densities().
@@ -424,13 +426,15 @@ class ModalDynamics final : public DynamicModel {
     for (std::size_t i = 0; i < 6; ++i) {
       force(Eigen::Index(i)) += r * sample(global_[i], j, midpoints_) + (memory.empty() ? 0.0 : memory[i]);
     }
-    if (sub_) sub_->add_force(state, sub_extra(state), sub_memory(memory), force);
+    if (sub_) [[unlikely]]
+      sub_->add_force(state, sub_extra(state), sub_memory(memory), force);
     // The restraints act on the coordinates themselves (generalised forces, conservative springs).
     const Eigen::Matrix<double, 6, 1> restraint = restraint_ * eta + s_.restraint_damping() * vel;
     if (!large_angle_) {
       force -= restraint;
       acc = inverse_mass_ * force;
-      if (sub_) sub_->correct_acceleration(sub_mass_, acc);
+      if (sub_) [[unlikely]]
+        sub_->correct_acceleration(sub_mass_, acc);
       if (track_work_) {  // the position-proportional forces (springs, linear restoring) count as conservative
         Eigen::Matrix<double, 6, 1> nc = force - conservative + restraint_ * eta;
         if (linear_) nc -= linear_matrix_.leftCols<6>() * eta;
@@ -442,7 +446,8 @@ class ModalDynamics final : public DynamicModel {
       Eigen::Matrix<double, 6, 1> q;
       q << force.head<3>(), w.transpose() * force.tail<3>();
       acc = (terms.mass + added_mass_).llt().solve(q - restraint - terms.coriolis);
-      if (sub_) sub_->correct_acceleration(terms.mass + added_mass_, acc);
+      if (sub_) [[unlikely]]
+        sub_->correct_acceleration(terms.mass + added_mass_, acc);
       if (track_work_) {
         const Eigen::Matrix<double, 6, 1> nc = force - conservative;
         work_rate_ = nc.head<3>().dot(vel.head<3>()) + nc.tail<3>().dot(w * vel.tail<3>()) -
