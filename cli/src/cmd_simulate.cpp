@@ -39,6 +39,8 @@ struct SimulateArgs {
   std::string capsize_angle = "60", kernel_gate = "0.02", initial_roll = "0";
   std::vector<std::string> outputs;
   std::string command_line;  // for the replay line of a failure
+  // Modal model: the submergence correction β′ of seed 000 eq. 39e.
+  bool submergence_correction = false;
 };
 
 double positive(const std::string& text, const std::string& key, const std::string& unit) {
@@ -220,6 +222,8 @@ void run_modal(const SimulateArgs& args, Context& ctx) {
                      "|roll| < capsize angle = " + args.capsize_angle + " deg");
   }
   options.initial[3] = roll0 * std::numbers::pi / 180.0;  // η4 at t = 0 (decay and parametric-roll starts)
+  // The submergence correction; the simulator switches it off with --linear (every nonlinear part off).
+  options.submergence_correction = args.submergence_correction;
   const engine::ModalSimulator sim(vessel, speed, options);
   const std::vector<std::string> outputs = args.outputs.empty() ? sim.default_outputs() : args.outputs;
   sim.check(settings, outputs);
@@ -372,6 +376,9 @@ void add_simulate_command(CLI::App& app, CommandList& commands) {
   cmd->add_option("--kernel-gate", args->kernel_gate,
                   "modal model: largest RMS relative error of a station kernel's rebuilt damping")
       ->capture_default_str();
+  cmd->add_flag("--submergence-correction", args->submergence_correction,
+                "modal model: modal amplitudes corrected by the wetted/mean shape-function norms (seed 000 eq. 39e); "
+                "off with --linear");
   commands.push_back({cmd, [args, cmd](Context& ctx) {
                         std::string line = "seaway simulate";
                         for (const auto* option : cmd->get_options()) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <numbers>
@@ -13,6 +14,7 @@
 
 #include "modal_fk_instantaneous.hpp"
 #include "modal_internal.hpp"
+#include "modal_submergence_force.hpp"
 #include "seaway/engine/hydrostatics.hpp"
 #include "seaway/engine/integrator.hpp"
 #include "seaway/engine/modal_model.hpp"
@@ -145,6 +147,7 @@ struct WaveTableKey {
   double heading = 0, lo = 0;
   std::size_t nodes = 0;
   bool linear = false;
+  bool betas = false;  // with the station modal amplitudes β_w (submergence correction)
   bool operator==(const WaveTableKey&) const = default;
 };
 
@@ -156,6 +159,7 @@ struct ModalSimulator::Cache {
   // The last kWaveTables tables built, oldest first.
   static constexpr std::size_t kWaveTables = 8;
   std::vector<std::pair<WaveTableKey, std::shared_ptr<const WaveTable>>> wave_tables;
+  std::vector<modal_detail::StationShapeNorms> norms;  // per station (submergence correction only)
 };
 
 // The wave inputs of one run before the ramp, sampled every `step` from t = 0: dt/2 (regular waves, exact)
@@ -169,6 +173,7 @@ struct ModalSimulator::Wave {
   std::vector<std::vector<double>> zeta;    // per station (nonlinear only)
   std::vector<std::vector<double>> slope;   // per station ∂ζ/∂y (nonlinear only)
   modal_fk::PressureSeries fk;              // fk_instantaneous: the incident-pressure coefficients per station
+  std::vector<std::vector<double>> beta;    // β_w per station and mode, 3k + l (submergence correction only)
   double synthesis_seconds = 0;
 };
 
@@ -190,12 +195,12 @@ Vector3cd dynamic_froude_krylov(const ModalSections& s, std::size_t k, const Sta
 // station. In the nonlinear model the FK term is the dynamic part only (the clipped hydrostatics carries
 // ρ g ζ on the mean contour itself).
 std::vector<Complex> wave_transfer(const ModalSections& s, double omega, double beta, double speed, bool linear,
-                                   bool interpolated, bool fk_on_contour = false) {
+                                   bool interpolated, bool fk_on_contour = false, bool betas = false) {
   const auto& st = s.stations();
   const std::size_t n = st.size();
   const double g = s.strip().g();
   const double we = spectra::encounter_frequency(omega, omega * omega / g, speed, std::cos(beta));
-  std::vector<Complex> out(6 + 5 * s.cuts().size() + 2 * n, Complex{});
+  std::vector<Complex> out(6 + 5 * s.cuts().size() + 2 * n + (betas ? 3 * n : 0), Complex{});
   if (we == 0.0) return out;
   const Complex iw(0.0, we);
   std::vector<Density<Complex>> d(n);
@@ -205,6 +210,9 @@ std::vector<Complex> wave_transfer(const ModalSections& s, double omega, double 
     v.fill(Complex{});
     out[6 + 5 * s.cuts().size() + k] = w.elevation;
     out[6 + 5 * s.cuts().size() + n + k] = w.slope;
+    for (std::size_t l = 0; betas && l < 3; ++l) {
+      out[6 + 5 * s.cuts().size() + 2 * n + 3 * k + l] = w.beta(Eigen::Index(l));
+    }
     if (st[k].solver < 0) continue;
     const Matrix3cd z = interpolated ? s.impedance_interpolated(k, we) : s.impedance(k, we);
     const Vector3cd h = -z * w.beta, p = z * w.beta / iw;
@@ -267,7 +275,22 @@ class ModalDynamics final : public DynamicModel {
     hints_.resize(s.stations().size());
   }
 
-  [[nodiscard]] std::size_t state_size() const override { return track_work_ ? 19 : 18; }
+  [[nodiscard]] std::size_t state_size() const override {
+    return (track_work_ ? 19 : 18) + (sub_ ? sub_->states() : 0);
+  }
+  // Submergence correction (modal_submergence_force.hpp): its states follow ours, its memory inputs and
+  // outputs follow kInputs and the `memory_outputs` of the constructor. Call after set_dynamics().
+  void set_submergence(const modal_detail::SubmergenceForce* sub) {
+    sub_ = sub;
+    sub_state_ = track_work_ ? 19 : 18;
+    sub_mass_ = s_.mass() + s_.added_mass_infinite();
+  }
+  [[nodiscard]] std::span<const double> sub_extra(std::span<const double> state) const {
+    return state.subspan(sub_state_);
+  }
+  [[nodiscard]] std::span<const double> sub_memory(std::span<const double> memory) const {
+    return memory.empty() ? memory : memory.subspan(memory_outputs_);
+  }
 
   // Large-angle rigid-body dynamics (nonlinear model; docs/time_domain.md "Large-angle rigid-body dynamics"):
   // (M_rb(q) + M_added) q̈ = Q − c(q, q̇), the moments mapped by Wᵀ; `track_work` adds state 18, the work of
@@ -287,11 +310,13 @@ class ModalDynamics final : public DynamicModel {
     return rigid_body_terms(body_, EulerAngles(state[3], state[4], state[5]), vel).kinetic_energy +
            0.5 * vel.dot(added_mass_ * vel);
   }
-  [[nodiscard]] std::size_t memory_inputs() const override { return kInputs; }
+  [[nodiscard]] std::size_t memory_inputs() const override { return kInputs + (sub_ ? sub_->inputs() : 0); }
   // The six generalised memory forces, then (when the loads are convolved in the same engine) the loads'.
-  [[nodiscard]] std::size_t memory_outputs() const override { return memory_outputs_; }
+  [[nodiscard]] std::size_t memory_outputs() const override { return memory_outputs_ + (sub_ ? sub_->outputs() : 0); }
   void memory_input(std::span<const double> state, std::span<double> input) const override {
     for (std::size_t i = 0; i < 6; ++i) input[i] = state[6 + i], input[6 + i] = state[i], input[12 + i] = state[12 + i];
+    if (sub_) [[unlikely]]
+      sub_->memory_input(state, sub_extra(state), input.subspan(kInputs));
   }
   void derivative(double t, std::span<const double> state, std::span<const double> memory,
                   std::span<double> rates) const override {
@@ -301,6 +326,8 @@ class ModalDynamics final : public DynamicModel {
       rates[i] = state[6 + i], rates[6 + i] = acc(Eigen::Index(i)), rates[12 + i] = state[i];
     }
     if (track_work_) rates[18] = work_rate_;
+    if (sub_) [[unlikely]]
+      sub_->rates(state, sub_extra(state), rates.subspan(sub_state_));
   }
 
   // η̈ at t, with the station densities (without the memory and wave parts) left in densities().
@@ -422,11 +449,15 @@ class ModalDynamics final : public DynamicModel {
     for (std::size_t i = 0; i < 6; ++i) {
       force(Eigen::Index(i)) += r * forces[i] + (memory.empty() ? 0.0 : memory[i]);
     }
+    if (sub_) [[unlikely]]
+      sub_->add_force(state, sub_extra(state), sub_memory(memory), force);
     // The restraints act on the coordinates themselves (generalised forces, conservative springs).
     const Eigen::Matrix<double, 6, 1> restraint = restraint_ * eta + s_.restraint_damping() * vel;
     if (!large_angle_) {
       force -= restraint;
       acc = inverse_mass_ * force;
+      if (sub_) [[unlikely]]
+        sub_->correct_acceleration(sub_mass_, acc);
       if (track_work_) {  // the position-proportional forces (springs, linear restoring) count as conservative
         Eigen::Matrix<double, 6, 1> nc = force - conservative + restraint_ * eta;
         if (linear_) nc -= linear_matrix_.leftCols<6>() * eta;
@@ -438,6 +469,8 @@ class ModalDynamics final : public DynamicModel {
       Eigen::Matrix<double, 6, 1> q;
       q << force.head<3>(), w.transpose() * force.tail<3>();
       acc = (terms.mass + added_mass_).llt().solve(q - restraint - terms.coriolis);
+      if (sub_) [[unlikely]]
+        sub_->correct_acceleration(terms.mass + added_mass_, acc);
       if (track_work_) {
         const Eigen::Matrix<double, 6, 1> nc = force - conservative;
         work_rate_ = nc.head<3>().dot(vel.head<3>()) + nc.tail<3>().dot(w * vel.tail<3>()) -
@@ -470,6 +503,11 @@ class ModalDynamics final : public DynamicModel {
       v[5] += h(0), v[6] += h(1), v[7] += h(2);
     }
     return d_;
+  }
+  // The submergence correction's densities at the state of the last densities_with() (outputs).
+  void add_submergence_densities(std::span<const double> state, std::span<const double> memory,
+                                 const Eigen::Matrix<double, 6, 1>& acc) const {
+    sub_->add_densities(state, sub_extra(state), sub_memory(memory), acc, d_);
   }
 
   // fk_instantaneous: the dynamic FK on the instantaneous contour (modal_fk_instantaneous.hpp), per station.
@@ -504,6 +542,9 @@ class ModalDynamics final : public DynamicModel {
   Eigen::Matrix<double, 6, 6> inverse_mass_;
   Matrix6d restraint_;
   std::size_t memory_outputs_;
+  const modal_detail::SubmergenceForce* sub_ = nullptr;
+  std::size_t sub_state_ = 0;
+  Eigen::Matrix<double, 6, 6> sub_mass_ = Eigen::Matrix<double, 6, 6>::Zero();  // M + μ_total (constant)
   Eigen::Matrix<double, 6, 12> linear_matrix_ = Eigen::Matrix<double, 6, 12>::Zero();
   mutable std::vector<Density<double>> d_;
   mutable std::vector<modal_detail::ClipHint> hints_;  // per station: where the next clip's search starts
@@ -582,6 +623,7 @@ ModalSimulator::ModalSimulator(ModalSections sections, double speed, const Modal
     cache_->polygons.push_back(modal_detail::prepare_polygon(section_polygon(station.contour)));
   }
   if (options_.initial.size() != 12) options_.initial.assign(12, 0.0);
+  if (options_.submergence_correction) cache_->norms = modal_detail::station_shape_norms(vessel);
   for (const auto& [name, value] : still_water_loads()) still_water_.push_back(value);
 }
 
@@ -790,7 +832,8 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
   const spectra::EncounterSea encounter(sea.realization, speed_, sea.heading, environment, grid, "--");
   const auto elevation = spectra::wave_coefficients(encounter, spectra::WaveQuantity::elevation, {});
   const std::size_t n = sections_.stations().size(), nl = 5 * sections_.cuts().size();
-  const std::size_t quantities = 6 + nl + (want_surface ? 2 * n : 0);
+  const bool betas = options_.submergence_correction && !linear;  // station β_w series (submergence correction)
+  const std::size_t quantities = 6 + nl + (want_surface ? 2 * n : 0) + (betas ? 3 * n : 0);
   auto& c = ws.coefficients;
   c.resize(quantities);
   for (auto& cq : c) cq.resize(elevation.size());
@@ -805,7 +848,7 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
   const double lo = comps.empty() ? 0.0 : comps.front().wave.omega, hi = comps.empty() ? 0.0 : comps.back().wave.omega;
   const auto nodes = static_cast<std::size_t>(std::ceil((hi - lo) / table_step)) + 2;
   if (one_heading && 2 * nodes < comps.size()) {
-    const WaveTableKey key{comps.front().heading, lo, nodes, linear};
+    const WaveTableKey key{comps.front().heading, lo, nodes, linear, betas};
     std::shared_ptr<const WaveTable> cached;
     {
       std::lock_guard lock(cache_->mutex);
@@ -817,7 +860,7 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
       auto built = std::make_shared<WaveTable>(nodes);
       for (std::size_t m = 0; m < nodes; ++m) {
         (*built)[m] = wave_transfer(sections_, lo + double(m) * table_step, key.heading, speed_, linear, true,
-                                    options_.fk_instantaneous);
+                                    options_.fk_instantaneous, betas);
       }
       cached = built;
       std::lock_guard lock(cache_->mutex);
@@ -837,7 +880,7 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
   } else {
     for (std::size_t i = 0; i < comps.size(); ++i) {
       const auto h = wave_transfer(sections_, comps[i].wave.omega, comps[i].heading, speed_, linear, true,
-                                   options_.fk_instantaneous);
+                                   options_.fk_instantaneous, betas);
       for (std::size_t q = 0; q < quantities; ++q) c[q][i] = elevation[i] * h[q];
     }
   }
@@ -879,9 +922,10 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
           return out;
         });
   }
+  for (std::size_t q = 0; betas && q < 3 * n; ++q) wave.beta.push_back(synth(6 + nl + 2 * n + q));
   wave.synthesis_seconds = seconds_since(start);
   auto result = integrate(wave, settings, outputs, workspace);
-  for (auto* set : {&wave.global, &wave.loads, &wave.zeta, &wave.slope}) ws.give_back(*set);
+  for (auto* set : {&wave.global, &wave.loads, &wave.zeta, &wave.slope, &wave.beta}) ws.give_back(*set);
   return result;
 }
 
@@ -894,7 +938,9 @@ SimulationResult ModalSimulator::run_regular(double amplitude, double omega, dou
   wave.half_step = 0.5 * settings.dt;
   const double we =
       spectra::encounter_frequency(omega, omega * omega / sections_.strip().g(), speed_, std::cos(heading));
-  const auto h = wave_transfer(sections_, omega, heading, speed_, settings.linear, false, options_.fk_instantaneous);
+  const bool betas = options_.submergence_correction && !settings.linear;  // (submergence correction)
+  const auto h = wave_transfer(sections_, omega, heading, speed_, settings.linear, false, options_.fk_instantaneous,
+                               betas);
   const std::size_t samples = 2 * static_cast<std::size_t>(std::llround(settings.duration / settings.dt)) + 5;
   const std::size_t n = sections_.stations().size(), nl = 5 * sections_.cuts().size();
   auto series = [&](std::size_t q) {
@@ -927,6 +973,7 @@ SimulationResult ModalSimulator::run_regular(double amplitude, double omega, dou
           return out;
         });
   }
+  for (std::size_t q = 0; betas && q < 3 * n; ++q) wave.beta.push_back(series(6 + nl + 2 * n + q));
   wave.synthesis_seconds = seconds_since(start);
   return integrate(wave, settings, outputs, workspace);
 }
@@ -960,12 +1007,27 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
   const bool want_energy = std::any_of(specs.begin(), specs.end(), [](const OutputSpec& s) { return s.energy >= 0; });
   model.set_dynamics(options_.large_angle_dynamics, want_energy);
   if (options_.fk_instantaneous && !settings.linear) model.set_fk(&wave.fk);
+  // Submergence correction: its per-station kernels appended to the engine's (inputs from kInputs, outputs
+  // from memory_outputs on; modal_submergence_force.hpp).
+  std::unique_ptr<modal_detail::SubmergenceForce> submergence;
+  std::vector<kernels::ConvolutionKernel> corrected_kernels;
+  if (options_.submergence_correction && !settings.linear) {
+    submergence = std::make_unique<modal_detail::SubmergenceForce>(
+        sections_, cache_->norms, speed_, wave.beta, wave.zeta, wave.slope, wave.half_step, wave.midpoints,
+        settings.ramp, options_.submergence_unit_factors);
+    model.set_submergence(submergence.get());
+    corrected_kernels = memory_kernels;
+    auto extra = submergence->kernels(*station_kernels(settings.dt), kInputs, memory_outputs);
+    std::move(extra.begin(), extra.end(), std::back_inserter(corrected_kernels));
+  }
+  const auto& engine_kernels = submergence ? corrected_kernels : memory_kernels;
   MemoryConvolution memory;
-  if (!memory_kernels.empty()) {
+  if (!engine_kernels.empty()) {
+    const std::size_t inputs = model.memory_inputs(), all_outputs = model.memory_outputs();
     if (options_.direct_sum) {
-      memory = MemoryConvolution(kernels::DirectConvolution(kInputs, memory_outputs, memory_kernels, settings.dt));
+      memory = MemoryConvolution(kernels::DirectConvolution(inputs, all_outputs, engine_kernels, settings.dt));
     } else {
-      memory = MemoryConvolution(kernels::PartitionedConvolution(kInputs, memory_outputs, memory_kernels, settings.dt));
+      memory = MemoryConvolution(kernels::PartitionedConvolution(inputs, all_outputs, engine_kernels, settings.dt));
     }
   }
   MemoryConvolution load_memory;
@@ -981,7 +1043,8 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
   for (auto& s : result.series) s.reserve(steps + 1);
   std::vector<double> state(model.state_size(), 0.0);
   std::copy(options_.initial.begin(), options_.initial.end(), state.begin());
-  std::vector<double> y(memory_outputs, 0.0), u(kInputs, 0.0), saved(state.size()), loads(nl, 0.0), y_loads(nl, 0.0);
+  std::vector<double> y(model.memory_outputs(), 0.0), u(model.memory_inputs(), 0.0), saved(state.size()),
+      loads(nl, 0.0), y_loads(nl, 0.0);
   double conv_seconds = 0;
   constexpr std::size_t kTimingStride = 5;  // the split is measured on every 5th step and scaled (odd: the
   // convolution engine does its block work on steps n ≡ −1 mod 2^k, which an even stride would never sample)
@@ -1029,6 +1092,7 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
     model.fill_densities(t, saved, false);
     model.have_record_ = false;
     const auto& d = model.densities_with(acc);
+    if (submergence) model.add_submergence_densities(saved, y, acc);
     const double r = ramp_factor(t, settings.ramp);
     const auto j = static_cast<std::size_t>(std::llround(t / wave.half_step));
     if (need_loads) {

@@ -5,7 +5,7 @@
 // synthesis, memory convolution, FK/hydrostatics and the rest: for the weakly nonlinear model, with
 // --linear, and with the convolution as a direct sum (and the ratio to the partitioned FFT engine).
 //
-//   build/tests/bench/bench_modal [--duration S] [--realizations N] [--no-direct]
+//   build/tests/bench/bench_modal [--duration S] [--realizations N] [--no-direct] [--submergence]
 
 #include <tbb/global_control.h>
 
@@ -73,10 +73,13 @@ int main(int argc, char** argv) {
   bool with_direct = true;  // --no-direct: skip the direct-sum row (for profiling the other two)
   bool with_linear = true;  // --no-linear: skip the --linear row
   bool with_fk = false;     // --fk-instantaneous: add the rows of the FK option on the instantaneous contour
+  // --submergence: add the row of the submergence-corrected model.
+  bool with_submergence = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--no-direct") == 0) with_direct = false;
     if (std::strcmp(argv[i], "--no-linear") == 0) with_linear = false;
     if (std::strcmp(argv[i], "--fk-instantaneous") == 0) with_fk = true;
+    if (std::strcmp(argv[i], "--submergence") == 0) with_submergence = true;
     if (i + 1 == argc) break;
     if (std::strcmp(argv[i], "--duration") == 0) duration = std::stod(argv[i + 1]);
     if (std::strcmp(argv[i], "--realizations") == 0) realizations = std::stoi(argv[i + 1]);
@@ -111,6 +114,15 @@ int main(int argc, char** argv) {
   std::printf("construction (once per vessel and speed): %.3f s\n", construction);
   const auto nonlinear = measure(sim, sea, settings, realizations);
   print("weakly nonlinear, partitioned FFT", nonlinear);
+  if (with_submergence) {  // the submergence correction β′ (docs/time_domain.md), same sea and settings
+    engine::ModalSimulatorOptions corrected_options;
+    corrected_options.submergence_correction = true;
+    const engine::ModalSimulator corrected(vessel, speed, corrected_options);
+    const auto with_beta = measure(corrected, sea, settings, realizations);
+    print("weakly nonlinear + submergence correction", with_beta);
+    std::printf("submergence correction / weakly nonlinear: total %.2f, cpu %.2f\n",
+                with_beta.t.total / nonlinear.t.total, with_beta.cpu / nonlinear.cpu);
+  }
   if (with_linear) {
     settings.linear = true;
     const auto linear = measure(sim, sea, settings, realizations);

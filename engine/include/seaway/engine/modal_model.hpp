@@ -198,6 +198,14 @@ struct ModalSimulatorOptions {
   bool fk_instantaneous = false;
   std::size_t fk_depth_nodes = 10;   ///< Chebyshev nodes of the incident pressure in depth [-]
   std::size_t fk_lateral_nodes = 6;  ///< across the station [-] (1 in long-crested head and following seas)
+
+  /// Nonlinear model: the submergence correction β′ = f β of seed 000 eq. 39e per station and mode, f the
+  /// ratio of the shape function's squared norm on the instantaneous to the mean wetted contour, in every
+  /// scattering term (docs/time_domain.md "Submergence correction in the simulator"). Off by default (the
+  /// issue calls it optional); `--linear` switches it off.
+  bool submergence_correction = false;
+  /// Test hook: with submergence_correction, f ≡ 1 (the correction's machinery with β′ = β exactly).
+  bool submergence_unit_factors = false;
 };
 
 /// Wall-time split of the last run() of a workspace [s].
