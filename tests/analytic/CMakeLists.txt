@@ -43,3 +43,4 @@ seaway_add_test(test_modal_large_angle LABEL analytic SOURCES test_modal_large_a
 seaway_add_test(test_modal_ikeda_speed LABEL analytic SOURCES test_modal_ikeda_speed.cpp LIBS seaway::engine)
 seaway_add_test(test_modal_fk_instantaneous LABEL analytic SOURCES test_modal_fk_instantaneous.cpp LIBS seaway::engine)
 seaway_add_test(test_modal_submergence_sim LABEL analytic SOURCES test_modal_submergence_sim.cpp LIBS seaway::engine)
+seaway_add_test(test_modal_weak_nonlinear LABEL analytic SOURCES test_modal_weak_nonlinear.cpp LIBS seaway::engine)
