@@ -156,6 +156,7 @@ struct ModalSimulator::Cache {
   std::map<double, std::shared_ptr<const KernelData>> kernels;
   std::map<double, std::shared_ptr<const std::vector<StationKernels>>> station;  // per dt, before assembly
   std::vector<ClipPolygon> polygons;                                             // closed full sections per station
+  std::vector<std::array<double, 2>> clip_rates;  // per station: ρg ∂A/∂ζ0 [N/m²], ρg ∂(A y_c)/∂s [N] at rest
   // The last kWaveTables tables built, oldest first.
   static constexpr std::size_t kWaveTables = 8;
   std::vector<std::pair<WaveTableKey, std::shared_ptr<const WaveTable>>> wave_tables;
@@ -179,23 +180,27 @@ struct ModalSimulator::Wave {
 
 namespace {
 
-// The dynamic FK part of the nonlinear model per unit amplitude: the linear FK on the mean contour less what the
-// clipped hydrostatics carries. The clip's buoyancy ρ g A acts vertically at the clipped centroid, while the linear
-// hydrostatic pressure ρ g (ζ0 + y ∂ζ/∂y − z) on the contour also has the horizontal part −ρ g A ∂ζ/∂y and its roll
-// moment ρ g A z_B ∂ζ/∂y (divergence theorem over the wet section): those stay in the synthesised part.
-Vector3cd dynamic_froude_krylov(const ModalSections& s, std::size_t k, const StationWave& w) {
-  const double rho_g = s.strip().rho() * s.strip().g(), area = s.stations()[k].area, zb = s.stations()[k].zb;
-  Vector3cd fk = w.froude_krylov - w.hydrostatic;
-  fk(0) -= rho_g * area * w.slope;
-  fk(2) += rho_g * area * zb * w.slope;
+// The dynamic FK part of the nonlinear model per unit amplitude: the linear FK on the mean contour less the
+// first-order part of what the clipped hydrostatics carries in the wave, so that the two add up to the linear FK
+// exactly at first order. The clip of the mean section at the line z = ζ0 + y ∂ζ/∂y gives, to first order, the
+// vertical force ρg (∂A/∂ζ0) ζ0 and the roll moment ρg ∂(A y_c)/∂s · ∂ζ/∂y and no sway force (its buoyancy acts
+// vertically); `clip_rates` holds those two rates, differenced on the clip polygon itself (ModalSimulator's
+// constructor), so the cancellation does not depend on how closely the close-fit panels of the FK integral
+// follow that polygon. The sway part of the hydrostatic pressure, −ρ g A ∂ζ/∂y, and its roll moment stay in
+// the synthesised FK.
+Vector3cd dynamic_froude_krylov(const std::array<double, 2>& clip_rates, const StationWave& w) {
+  Vector3cd fk = w.froude_krylov;
+  fk(1) -= clip_rates[0] * w.elevation;
+  fk(2) -= clip_rates[1] * w.slope;
   return fk;
 }
 
 // The linear wave quantities per unit amplitude: 6 global forces, 5 loads per cut, then ζ and ∂ζ/∂y per
 // station. In the nonlinear model the FK term is the dynamic part only (the clipped hydrostatics carries
 // ρ g ζ on the mean contour itself).
-std::vector<Complex> wave_transfer(const ModalSections& s, double omega, double beta, double speed, bool linear,
-                                   bool interpolated, bool fk_on_contour = false, bool betas = false) {
+std::vector<Complex> wave_transfer(const ModalSections& s, const std::vector<std::array<double, 2>>& clip_rates,
+                                   double omega, double beta, double speed, bool linear, bool interpolated,
+                                   bool fk_on_contour = false, bool betas = false) {
   const auto& st = s.stations();
   const std::size_t n = st.size();
   const double g = s.strip().g();
@@ -216,7 +221,7 @@ std::vector<Complex> wave_transfer(const ModalSections& s, double omega, double 
     if (st[k].solver < 0) continue;
     const Matrix3cd z = interpolated ? s.impedance_interpolated(k, we) : s.impedance(k, we);
     const Vector3cd h = -z * w.beta, p = z * w.beta / iw;
-    Vector3cd fk = linear ? w.froude_krylov : dynamic_froude_krylov(s, k, w);
+    Vector3cd fk = linear ? w.froude_krylov : dynamic_froude_krylov(clip_rates[k], w);
     if (fk_on_contour && !linear) fk.setZero();  // fk_instantaneous: integrated on the instantaneous contour instead
     v[5] = h(0) + fk(0), v[6] = h(1) + fk(1), v[7] = h(2) + fk(2);
     v[8] = w.surge_moment;
@@ -621,6 +626,18 @@ ModalSimulator::ModalSimulator(ModalSections sections, double speed, const Modal
   sections_.set_roll_damping_speed(speed);  // Ikeda's B1, B2 at this simulator's speed
   for (const auto& station : vessel.hull.stations) {
     cache_->polygons.push_back(modal_detail::prepare_polygon(section_polygon(station.contour)));
+    // The clip's first-order response to the incident surface z = ζ0 + s y (dynamic_froude_krylov): central
+    // differences of the clipped area and its y moment; the polygon makes both piecewise quadratic in ζ0 and s,
+    // so the step's error is O(h) only where a vertex lies on the waterline (1e-6 relative at h = 1e-6).
+    const auto& points = cache_->polygons.back().points;
+    const double rho_g = sections_.strip().rho() * sections_.strip().g(), h = 1e-6;
+    const auto up = clip_section(points, Eigen::Vector2d(0.0, 1.0), h);
+    const auto down = clip_section(points, Eigen::Vector2d(0.0, 1.0), -h);
+    const auto left = clip_section(points, Eigen::Vector2d(-h, 1.0), 0.0);  // z ≤ h y
+    const auto right = clip_section(points, Eigen::Vector2d(h, 1.0), 0.0);  // z ≤ −h y
+    cache_->clip_rates.push_back(
+        {rho_g * (up.area - down.area) / (2.0 * h),
+         rho_g * (left.area * left.centroid.x() - right.area * right.centroid.x()) / (2.0 * h)});
   }
   if (options_.initial.size() != 12) options_.initial.assign(12, 0.0);
   if (options_.submergence_correction) cache_->norms = modal_detail::station_shape_norms(vessel);
@@ -859,8 +876,8 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
     if (!cached) {
       auto built = std::make_shared<WaveTable>(nodes);
       for (std::size_t m = 0; m < nodes; ++m) {
-        (*built)[m] = wave_transfer(sections_, lo + double(m) * table_step, key.heading, speed_, linear, true,
-                                    options_.fk_instantaneous, betas);
+        (*built)[m] = wave_transfer(sections_, cache_->clip_rates, lo + double(m) * table_step, key.heading, speed_,
+                                    linear, true, options_.fk_instantaneous, betas);
       }
       cached = built;
       std::lock_guard lock(cache_->mutex);
@@ -879,8 +896,8 @@ SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& sett
     }
   } else {
     for (std::size_t i = 0; i < comps.size(); ++i) {
-      const auto h = wave_transfer(sections_, comps[i].wave.omega, comps[i].heading, speed_, linear, true,
-                                   options_.fk_instantaneous, betas);
+      const auto h = wave_transfer(sections_, cache_->clip_rates, comps[i].wave.omega, comps[i].heading, speed_, linear,
+                                   true, options_.fk_instantaneous, betas);
       for (std::size_t q = 0; q < quantities; ++q) c[q][i] = elevation[i] * h[q];
     }
   }
@@ -939,8 +956,8 @@ SimulationResult ModalSimulator::run_regular(double amplitude, double omega, dou
   const double we =
       spectra::encounter_frequency(omega, omega * omega / sections_.strip().g(), speed_, std::cos(heading));
   const bool betas = options_.submergence_correction && !settings.linear;  // (submergence correction)
-  const auto h = wave_transfer(sections_, omega, heading, speed_, settings.linear, false, options_.fk_instantaneous,
-                               betas);
+  const auto h = wave_transfer(sections_, cache_->clip_rates, omega, heading, speed_, settings.linear, false,
+                               options_.fk_instantaneous, betas);
   const std::size_t samples = 2 * static_cast<std::size_t>(std::llround(settings.duration / settings.dt)) + 5;
   const std::size_t n = sections_.stations().size(), nl = 5 * sections_.cuts().size();
   auto series = [&](std::size_t q) {
@@ -1190,7 +1207,7 @@ std::array<double, 6> ModalSimulator::restoring_load(const std::array<double, 6>
     d[k].fill(Complex{});
     if (st[k].solver < 0) continue;
     // The dynamic FK part of the nonlinear model's wave force (wave_transfer without the diffraction).
-    const Vector3cd fk = dynamic_froude_krylov(sections_, k, w);
+    const Vector3cd fk = dynamic_froude_krylov(cache_->clip_rates[k], w);
     d[k][5] = fk(0), d[k][6] = fk(1), d[k][7] = fk(2), d[k][8] = w.surge_moment, d[k][12] = w.surge;
   }
   // The model's own force routine at t = 0 with the wave frozen (ramp 0: fully on).

@@ -189,8 +189,12 @@ TEST(ModalSubmergenceSim, SmallWavesStillMatchTheTwin) {
             std::printf("%-50s twin %.5g: corrected / twin %.5f, uncorrected / twin %.5f, relative change %.3g\n",
                         where.c_str(), std::abs(reference), std::abs(measured) / std::abs(reference),
                         std::abs(uncorrected) / std::abs(reference), relative[std::size_t(a)][o]);
-            EXPECT_LT(relative[std::size_t(a)][o], a == 0 ? 0.02 : 0.08) << where;
+            // Roll is the small residual of wave moments each ≈ 20× larger at these headings (since the
+            // nonlinear model keeps the lateral hydrostatic FK, session 4), so the correction's O(ε²) change
+            // of those moments shows as up to 3 % (A = 0.05 m) and 13 % (0.1 m) of it; its second-order
+            // scaling is asserted below instead.
             if (outputs[o] == "roll") continue;
+            EXPECT_LT(relative[std::size_t(a)][o], a == 0 ? 0.02 : 0.08) << where;
             EXPECT_NEAR(std::abs(measured) / std::abs(reference), 1.0, 0.02) << where;
             EXPECT_NEAR(std::arg(measured / reference) * 180.0 / std::numbers::pi, 0.0, 3.0) << where;
           }
@@ -334,9 +338,11 @@ TEST(ModalSubmergenceSim, SteepBeamSeaEffectMatchesThePerturbationOfTheRecordedM
   std::printf("brute-force heave/sway factors along the motion: %.3f .. %.3f\n", f_min, f_max);
   EXPECT_LT(f_min, 0.9);  // the correction is large here
   EXPECT_GT(f_max, 1.1);
-  // Sway carries the largest effect (the wet side height changes by the relative motion: f_sway ∝ 2T + z₊ + z₋);
-  // heave's is small but resolved; roll's (0.04 % here) is below the model's nonlinear interactions and is only
-  // printed. Tolerance 20 %: the perturbation is first order in the change and takes ΔF on the uncorrected motion.
+  // Sway carries the largest effect (the wet side height changes by the relative motion: f_sway ∝ 2T + z₊ + z₋):
+  // 0.5 % of the response since the nonlinear model keeps the lateral hydrostatic FK (session 4; 3.5 % before,
+  // when the sway response was half the twin's). Heave's (0.07 %) and roll's are below the model's other
+  // nonlinear interactions and are only printed. Tolerance 20 %: the perturbation is first order in the change
+  // and takes ΔF on the uncorrected motion.
   for (std::size_t o : {0u, 1u, 2u}) {  // sway, heave, roll
     const std::size_t dof = o + 1;
     const Complex a = fit(base.series[o], dt, omega, t0, t1), b = fit(corrected.series[o], dt, omega, t0, t1);
@@ -344,10 +350,8 @@ TEST(ModalSubmergenceSim, SteepBeamSeaEffectMatchesThePerturbationOfTheRecordedM
     std::printf("%s: response %.5g, change %.5g%+.5gi, predicted %.5g%+.5gi (%.2f %% of the response)\n",
                 outputs[o].c_str(), std::abs(a), change.real(), change.imag(), expected.real(), expected.imag(),
                 100.0 * std::abs(expected) / std::abs(a));
-    if (o == 2) continue;
-    if (o == 0) {
-      EXPECT_GT(std::abs(expected), 0.02 * std::abs(a)) << outputs[o];  // the effect matters
-    }
+    if (o != 0) continue;
+    EXPECT_GT(std::abs(expected), 0.003 * std::abs(a)) << outputs[o];                // the effect is resolved
     EXPECT_GT(std::real(change * std::conj(expected)), 0.0) << outputs[o];           // direction
     EXPECT_LT(std::abs(change - expected), 0.2 * std::abs(expected)) << outputs[o];  // size
   }

@@ -68,11 +68,10 @@ TEST(ModalWeakNonlinearity, SmallBeamAndObliqueWavesApproachTheTwin) {
         // moment, a first-order term the linear model (in the mean axes) leaves out: added to the reference.
         if (outputs[o] == "hbm_x0") reference -= sim.transfer_function("roll", omega, beta) * amplitude * vbm_still;
         const auto measured = fit(result.series[o], settings.dt, omega, 200.0);
-        // Roll in beam seas off resonance (RAO ≈ 2e-3 rad/m here) is the small residual of wave moments each
-        // ≈ 20× larger, which the clipped hydrostatics integrates on the offset polygon and the linear model on
-        // the close-fit panels and the station's area and centre: 6 % apart at 90°, an open discretisation
-        // inconsistency (docs/time_domain.md "Not done"), so 8 % there; 3 % elsewhere.
-        const double tolerance = outputs[o] == "roll" && heading_deg == 90.0 ? 0.08 : 0.03;
+        // 2 % and 3°, the linear limit's tolerances (issue 5): roll in beam seas off resonance (RAO ≈ 2e-3
+        // rad/m) is the small residual of wave moments each ≈ 20× larger, so it checks that the clip's
+        // first-order part and the synthesised FK cancel exactly (dynamic_froude_krylov); all are within 1.5 %.
+        const double tolerance = 0.02;
         EXPECT_NEAR(std::abs(measured) / std::abs(reference), 1.0, tolerance)
             << outputs[o] << " heading " << heading_deg << " omega " << omega << ": " << std::abs(measured)
             << " against " << std::abs(reference);
