@@ -95,7 +95,11 @@ int stored_schema_version(const std::string& path) {
 CampaignStore::CampaignStore(const std::string& path, const CampaignRow& campaign, OpenPolicy policy) {
   if (policy == OpenPolicy::force_new) remove_database(path);
   connection_ = std::make_unique<Connection>(path, OpenMode::read_write_create);
-  connection_->exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON;");
+  // A 512 KiB page cache (SQLite's default is 2000 KiB): the writer appends rows and touches the index pages on
+  // the right edge of each B-tree, so a larger cache only holds pages it will not read again, and the runner's
+  // memory would grow with the database until the default cache is full (docs/campaigns.md "Benchmark").
+  connection_->exec(
+      "PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON; PRAGMA cache_size = -512;");
   const int version = schema_version_of(*connection_);
   if (version == 0) {
     create_schema(*connection_, campaign);
