@@ -11,18 +11,6 @@ namespace {
 
 using Complex = std::complex<double>;
 
-// x(t) at stage index j, the sampling rule of the model's other wave series (ModalSimulator::Wave): every
-// half step, or every full step with the 4-point Lagrange midpoint (−x_{n−1} + 9 x_n + 9 x_{n+1} − x_{n+2})/16.
-double at(const std::vector<double>& x, std::size_t j, bool midpoints) {
-  if (x.empty()) return 0.0;
-  if (!midpoints) return j < x.size() ? x[j] : 0.0;
-  const std::size_t n = j / 2;
-  if (j % 2 == 0) return n < x.size() ? x[n] : 0.0;
-  if (n + 2 >= x.size()) return n + 1 < x.size() ? 0.5 * (x[n] + x[n + 1]) : 0.0;
-  if (n == 0) return (3.0 * x[0] + 6.0 * x[1] - x[2]) / 8.0;
-  return (-x[n - 1] + 9.0 * (x[n] + x[n + 1]) - x[n + 2]) / 16.0;
-}
-
 // Discrete Chebyshev transform on the N first-kind nodes x_p = cos(π (p + ½)/N): f ≈ Σ_m c_m T_m(x) interpolates
 // f at the nodes (Press et al., Numerical Recipes, 3rd ed., §5.8, eq. 5.8.7).
 template <typename T, typename F>
@@ -105,7 +93,7 @@ void transfer(const PressureBox& box, double k, double beta, double x, double rh
 
 double pressure(const PressureSeries& p, std::size_t k, std::size_t j, double r, double y, double z) {
   std::vector<double> c(p.box.nz * p.box.ny);
-  for (std::size_t q = 0; q < c.size(); ++q) c[q] = r * at(p.series[k][q], j, p.midpoints);
+  for (std::size_t q = 0; q < c.size(); ++q) c[q] = r * modal_detail::sample(p.series[k][q], j, p.midpoints);
   std::vector<double> tz(p.box.nz), ty(p.box.ny);
   return evaluate(p.box, c.data(), y, z, tz.data(), ty.data());
 }
@@ -123,7 +111,7 @@ StationFk station_load(const PressureSeries& p, std::size_t k, const modal_detai
   c.resize(nq);
   bool any = false;
   for (std::size_t q = 0; q < nq; ++q) {
-    c[q] = r * at(p.series[k][q], j, p.midpoints);
+    c[q] = r * modal_detail::sample(p.series[k][q], j, p.midpoints);
     any = any || c[q] != 0.0;
   }
   thread_local std::vector<double> tz, ty;

@@ -16,6 +16,19 @@
 
 namespace seaway::engine::modal_detail {
 
+// A synthesised wave series x at stage time j·dt/2 (ModalSimulator::Wave): with `midpoints`, x holds one sample
+// per dt and the half steps are the 4-point Lagrange midpoint (−x_{n−1} + 9x_n + 9x_{n+1} − x_{n+2})/16 (3-point
+// at the ends); without, one sample per half step. Zero past the end or for an empty (vanishing) series.
+[[gnu::always_inline]] inline double sample(const std::vector<double>& x, std::size_t j, bool midpoints) {
+  if (x.empty()) return 0.0;
+  if (!midpoints) return j < x.size() ? x[j] : 0.0;
+  const std::size_t n = j / 2;
+  if (j % 2 == 0) return n < x.size() ? x[n] : 0.0;
+  if (n + 2 >= x.size()) return n + 1 < x.size() ? 0.5 * (x[n] + x[n + 1]) : 0.0;
+  if (n == 0) return (3.0 * x[0] + 6.0 * x[1] - x[2]) / 8.0;
+  return (-x[n - 1] + 9.0 * (x[n] + x[n + 1]) - x[n + 2]) / 16.0;
+}
+
 // Per-station densities per unit length:
 //  0..4  inertia: m a_x, m a_y, m a_z (at G), roll inertia moment, yaw inertia moment (about the station)
 //  5..7  external sway, heave force and roll moment (hydrodynamic h, Froude-Krylov, hydrostatic, viscous)

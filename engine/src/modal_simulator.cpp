@@ -237,17 +237,6 @@ std::vector<Complex> wave_transfer(const ModalSections& s, const std::vector<std
   return out;
 }
 
-// x(t) at a stage time t = j dt/2 (see ModalSimulator::Wave).
-[[gnu::always_inline]] inline double sample(const std::vector<double>& x, std::size_t j, bool midpoints) {
-  if (x.empty()) return 0.0;
-  if (!midpoints) return j < x.size() ? x[j] : 0.0;
-  const std::size_t n = j / 2;
-  if (j % 2 == 0) return n < x.size() ? x[n] : 0.0;
-  if (n + 2 >= x.size()) return n + 1 < x.size() ? 0.5 * (x[n] + x[n + 1]) : 0.0;
-  if (n == 0) return (3.0 * x[0] + 6.0 * x[1] - x[2]) / 8.0;
-  return (-x[n - 1] + 9.0 * (x[n] + x[n + 1]) - x[n + 2]) / 16.0;
-}
-
 double ramp_factor(double t, double ramp) {
   if (t >= ramp || ramp <= 0.0) return 1.0;
   return 0.5 * (1.0 - std::cos(std::numbers::pi * t / ramp));
@@ -556,7 +545,7 @@ class ModalDynamics final : public DynamicModel {
 
   // The wave samples at stage index j (before the ramp): ζ of every station, then ∂ζ/∂y, then the six
   // generalised wave forces, computed once per j and kept in slot j mod 4 (the RK stages 2 and 3 share
-  // t_n + dt/2, stage 4 and the next step's stage 1 share t_{n+1}). The values are those of sample().
+  // t_n + dt/2, stage 4 and the next step's stage 1 share t_{n+1}). The values are those of modal_detail::sample().
   struct WaveSlot {
     std::size_t j = static_cast<std::size_t>(-1);
     std::vector<double> values;
@@ -569,9 +558,9 @@ class ModalDynamics final : public DynamicModel {
     if (slot.j != j) {
       const std::size_t n = surface_count();
       slot.values.resize(2 * n + 6);
-      for (std::size_t k = 0; k < n; ++k) slot.values[k] = sample(zeta_[k], j, midpoints_);
-      for (std::size_t k = 0; k < n; ++k) slot.values[n + k] = sample(slope_[k], j, midpoints_);
-      for (std::size_t i = 0; i < 6; ++i) slot.values[2 * n + i] = sample(global_[i], j, midpoints_);
+      for (std::size_t k = 0; k < n; ++k) slot.values[k] = modal_detail::sample(zeta_[k], j, midpoints_);
+      for (std::size_t k = 0; k < n; ++k) slot.values[n + k] = modal_detail::sample(slope_[k], j, midpoints_);
+      for (std::size_t i = 0; i < 6; ++i) slot.values[2 * n + i] = modal_detail::sample(global_[i], j, midpoints_);
       slot.j = j;
     }
     return slot.values.data();
@@ -1126,7 +1115,7 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
         const auto l = modal_detail::cut_loads(sections_, c, d, speed_);
         for (std::size_t q = 0; q < 5; ++q) {
           const std::size_t i = 5 * c + q;
-          loads[i] = l[q] + y_loads[i] + r * sample(wave.loads[i], j, wave.midpoints);
+          loads[i] = l[q] + y_loads[i] + r * modal_detail::sample(wave.loads[i], j, wave.midpoints);
         }
       }
       // Nonlinear model: the loads in body axes, F_b = Rᵀ F and M_b = Rᵀ M of the force and moment vectors
@@ -1177,8 +1166,8 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
           }
           double zeta = 0;
           if (!wave.zeta.empty()) {
-            zeta =
-                r * (sample(wave.zeta[best], j, wave.midpoints) + sp.py * sample(wave.slope[best], j, wave.midpoints));
+            zeta = r * (modal_detail::sample(wave.zeta[best], j, wave.midpoints) +
+                        sp.py * modal_detail::sample(wave.slope[best], j, wave.midpoints));
           }
           value = zeta - z;
         }

@@ -17,19 +17,6 @@ std::vector<StationShapeNorms> station_shape_norms(const Vessel& vessel) {
 
 namespace {
 
-// x at stage time j·half_step: the sampling of ModalSimulator::Wave (modal_simulator.cpp `sample`, kept
-// separate here so the simulator's hot path stays untouched): every half_step, or every 2·half_step with
-// the 4-point midpoint (−x_{n−1} + 9x_n + 9x_{n+1} − x_{n+2})/16.
-double value_at(const std::vector<double>& x, std::size_t j, bool midpoints) {
-  if (x.empty()) return 0.0;
-  if (!midpoints) return j < x.size() ? x[j] : 0.0;
-  const std::size_t n = j / 2;
-  if (j % 2 == 0) return n < x.size() ? x[n] : 0.0;
-  if (n + 2 >= x.size()) return n + 1 < x.size() ? 0.5 * (x[n] + x[n + 1]) : 0.0;
-  if (n == 0) return (3.0 * x[0] + 6.0 * x[1] - x[2]) / 8.0;
-  return (-x[n - 1] + 9.0 * (x[n] + x[n + 1]) - x[n + 2]) / 16.0;
-}
-
 // Central difference at sample i of spacing h: 5 points inside, 3 near the ends, one-sided at them.
 double rate_on_grid(const std::vector<double>& x, std::size_t i, double h) {
   const std::size_t m = x.size();
@@ -162,7 +149,8 @@ void SubmergenceForce::stage(std::span<const double> state, std::span<const doub
     }
     if (!unit_) {
       // The station's clip line n·p ≤ level in station coordinates (ModalDynamics::hydrostatic) and its rate.
-      const double zw = value_at(zeta_[k], j, midpoints_), sw = value_at(slope_[k], j, midpoints_);
+      const double zw = modal_detail::sample(zeta_[k], j, midpoints_),
+                   sw = modal_detail::sample(slope_[k], j, midpoints_);
       const double zeta = r * zw, slope = r * sw;
       const double zeta_dot = rdot * zw + r * sample_rate(zeta_[k], j, midpoints_, half_step_);
       const double slope_dot = rdot * sw + r * sample_rate(slope_[k], j, midpoints_, half_step_);
@@ -186,7 +174,7 @@ void SubmergenceForce::stage(std::span<const double> state, std::span<const doub
     Eigen::Matrix3d scale = Eigen::Matrix3d::Zero();
     for (std::size_t l = 0; l < 3; ++l) {
       const auto& series = beta_[3 * k + l];
-      const double bw = value_at(series, j, midpoints_);
+      const double bw = modal_detail::sample(series, j, midpoints_);
       const double bw_dot = rdot * bw + r * sample_rate(series, j, midpoints_, half_step_);
       const double b = body(Eigen::Index(l)) + r * bw;
       beta_now_[k][l] = b;

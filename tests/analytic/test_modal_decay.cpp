@@ -298,16 +298,7 @@ TEST(ModalDecay, RunsAreBitwiseReproducibleAcrossThreads) {
   settings.dt = 0.05;
   settings.duration = 100.0;
   sim.check(settings, {});
-  engine::SimulationResult a, b;
-  std::thread ta([&] {
-    auto ws = sim.make_workspace();
-    a = sim.run(sea, settings, {}, *ws);
-  });
-  std::thread tb([&] {
-    auto ws = sim.make_workspace();
-    b = sim.run(sea, settings, {}, *ws);
-  });
-  ta.join(), tb.join();
+  const auto [a, b] = test::run_on_two_threads(sim, sea, settings);
   ASSERT_EQ(a.series.size(), b.series.size());
   for (std::size_t o = 0; o < a.series.size(); ++o) EXPECT_EQ(a.series[o], b.series[o]) << a.names[o];
 }

@@ -13,6 +13,7 @@
 #include "seaway/engine/ikeda_roll_damping.hpp"
 #include "seaway/engine/modal_model.hpp"
 #include "seaway/engine/modal_sections_cache.hpp"
+#include "test_modal_fixture.hpp"
 
 namespace {
 
@@ -31,26 +32,6 @@ engine::Vessel ikeda_vessel(double file_speed) {
   spec.ikeda.bilge_keel_length = 36.0;
   spec.speed = file_speed;
   return engine::build_vessel(spec);
-}
-
-// Least-squares fit of x(t) = c0 + c1 t + Re{X e^{iωt}} over t ≥ t0 (as test_modal_linear.cpp).
-std::complex<double> fit(const std::vector<double>& x, double dt, double omega, double t0) {
-  std::vector<std::array<double, 4>> rows;
-  std::vector<double> rhs;
-  for (std::size_t j = 0; j < x.size(); ++j) {
-    const double t = double(j) * dt;
-    if (t < t0) continue;
-    rows.push_back({1.0, t, std::cos(omega * t), -std::sin(omega * t)});
-    rhs.push_back(x[j]);
-  }
-  Eigen::MatrixXd a(Eigen::Index(rows.size()), 4);
-  Eigen::VectorXd b(Eigen::Index(rows.size()));
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    for (int c = 0; c < 4; ++c) a(Eigen::Index(r), c) = rows[r][std::size_t(c)];
-    b(Eigen::Index(r)) = rhs[r];
-  }
-  const Eigen::Vector4d c = a.colPivHouseholderQr().solve(b);
-  return {c(2), c(3)};
 }
 
 // Decay rate σ of the positive peaks of x (least squares of ln peak against time) and the mean period.
@@ -189,7 +170,7 @@ TEST(ModalIkedaSpeed, LinearLimitMatchesTheTwinAtFroude02) {
       ASSERT_EQ(result.status, engine::RunStatus::completed) << result.reason;
       for (std::size_t o = 0; o < outputs.size(); ++o) {
         const auto reference = sim.transfer_function(outputs[o], omega, beta) * amplitude;
-        const auto measured = fit(result.series[o], settings.dt, we, 400.0);
+        const auto measured = test::harmonic_fit(result.series[o], settings.dt, we, 400.0);
         std::printf("%s beta %.0f omega %.4f: |td| %.6g |twin| %.6g, phase %.2f deg\n", outputs[o].c_str(), heading_deg,
                     omega, std::abs(measured), std::abs(reference), std::arg(measured / reference) * 180 / pi);
         EXPECT_NEAR(std::abs(measured) / std::abs(reference), 1.0, 0.02) << outputs[o] << heading_deg << omega;

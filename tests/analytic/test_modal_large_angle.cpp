@@ -84,13 +84,13 @@ TEST(ModalLargeAngle, ThirtyDegreeRollDecayKeepsItsEnergyBalance) {
   const Vessel vessel = build_vessel(spec);
   const Balance coarse = energy_balance(vessel, true, 0.1), fine = energy_balance(vessel, true, 0.05);
   const Balance small = energy_balance(vessel, false, 0.05);
-  std::cout << "30 deg roll decay, 60 s: loss of mechanical energy " << fine.loss << " J, W_nc "
-            << -fine.work << " J; balance error " << coarse.worst << " (dt 0.1) -> " << fine.worst
+  std::cout << "30 deg roll decay, 60 s: loss of mechanical energy " << fine.loss << " J, W_nc " << -fine.work
+            << " J; balance error " << coarse.worst << " (dt 0.1) -> " << fine.worst
             << " J (dt 0.05); small-angle mass matrix: " << small.worst << " J\n";
   EXPECT_GT(fine.loss, 0.0);
-  EXPECT_LT(fine.worst, 1e-5 * fine.loss);     // measured 1.1 J of 1.05e7 J
-  EXPECT_GT(coarse.worst, 2.0 * fine.worst);   // the balance error converges with dt
-  EXPECT_GT(small.worst, 1e-2 * fine.loss);  // the constant mass matrix does not balance at 30° (17 %)
+  EXPECT_LT(fine.worst, 1e-5 * fine.loss);    // measured 1.1 J of 1.05e7 J
+  EXPECT_GT(coarse.worst, 2.0 * fine.worst);  // the balance error converges with dt
+  EXPECT_GT(small.worst, 1e-2 * fine.loss);   // the constant mass matrix does not balance at 30° (17 %)
 }
 
 }  // namespace

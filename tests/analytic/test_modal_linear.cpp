@@ -15,27 +15,6 @@ namespace {
 
 using namespace seaway;
 
-// Least-squares fit of x(t) = c0 + c1 t + Re{X e^{iωt}} over t ≥ t0: returns X.
-std::complex<double> fit(const std::vector<double>& x, double dt, double omega, double t0) {
-  Eigen::MatrixXd a(0, 4);
-  std::vector<std::array<double, 4>> rows;
-  std::vector<double> rhs;
-  for (std::size_t j = 0; j < x.size(); ++j) {
-    const double t = double(j) * dt;
-    if (t < t0) continue;
-    rows.push_back({1.0, t, std::cos(omega * t), -std::sin(omega * t)});
-    rhs.push_back(x[j]);
-  }
-  a.resize(Eigen::Index(rows.size()), 4);
-  Eigen::VectorXd b(Eigen::Index(rows.size()));
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    for (int c = 0; c < 4; ++c) a(Eigen::Index(r), c) = rows[r][std::size_t(c)];
-    b(Eigen::Index(r)) = rhs[r];
-  }
-  const Eigen::Vector4d c = a.colPivHouseholderQr().solve(b);
-  return {c(2), c(3)};
-}
-
 double degrees(double rad) {
   return rad * 180.0 / std::numbers::pi;
 }
@@ -65,7 +44,7 @@ TEST_P(ModalLinearLimit, RegularWaveResponseMatchesTheTwin) {
         const auto reference = sim.transfer_function(outputs[o], omega, beta) * amplitude;
         // Roll is not excited in head and following seas: skip where the twin's roll is negligible.
         if (outputs[o] == "roll" && std::abs(reference) < 1e-6 * amplitude) continue;
-        const auto measured = fit(result.series[o], settings.dt, we, 200.0);
+        const auto measured = test::harmonic_fit(result.series[o], settings.dt, we, 200.0);
         EXPECT_NEAR(std::abs(measured) / std::abs(reference), 1.0, 0.02)
             << outputs[o] << " Fn " << froude << " heading " << heading_deg << " omega " << omega;
         EXPECT_NEAR(degrees(std::arg(measured / reference)), 0.0, 3.0)

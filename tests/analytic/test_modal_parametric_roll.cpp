@@ -8,8 +8,8 @@
 //
 // Independent expectation: the roll restoring in the wave, measured here by the quasi-static equilibrium (free
 // heave and trim) of the station hydrostatics in the frozen wave profile at 16 crest positions along the hull,
-// GM(θ) = GM0 + GM1 cos θ + GM2 cos 2θ + GM3 cos 3θ. With θ = ω_e t and ω_m² = ω_φ² GM0/GM_calm the linearised roll is the
-// damped Mathieu (Hill) equation
+// GM(θ) = GM0 + GM1 cos θ + GM2 cos 2θ + GM3 cos 3θ. With θ = ω_e t and ω_m² = ω_φ² GM0/GM_calm the linearised roll is
+// the damped Mathieu (Hill) equation
 //   φ̈ + 2ζ ω_φ φ̇ + ω_m² (1 + (GM1/GM0) cos ω_e t + (GM2/GM0) cos 2ω_e t + …) φ = 0,
 // whose stability follows from its Floquet multipliers: the eigenvalues of the monodromy matrix Φ(T_e), the
 // state-transition matrix over one period T_e = 2π/ω_e (Floquet theory; Nayfeh & Mook 1979, "Nonlinear

@@ -26,26 +26,6 @@ namespace {
 using namespace seaway;
 using Complex = std::complex<double>;
 
-// Least-squares fit of x(t) = c0 + c1 t + Re{X e^{iωt}} over t0 ≤ t ≤ t1: returns X.
-Complex fit(const std::vector<double>& x, double dt, double omega, double t0, double t1 = 1e300) {
-  std::vector<std::array<double, 4>> rows;
-  std::vector<double> rhs;
-  for (std::size_t j = 0; j < x.size(); ++j) {
-    const double t = double(j) * dt;
-    if (t < t0 || t > t1) continue;
-    rows.push_back({1.0, t, std::cos(omega * t), -std::sin(omega * t)});
-    rhs.push_back(x[j]);
-  }
-  Eigen::MatrixXd a(Eigen::Index(rows.size()), 4);
-  Eigen::VectorXd b(Eigen::Index(rows.size()));
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    for (int c = 0; c < 4; ++c) a(Eigen::Index(r), c) = rows[r][std::size_t(c)];
-    b(Eigen::Index(r)) = rhs[r];
-  }
-  const Eigen::Vector4d c = a.colPivHouseholderQr().solve(b);
-  return {c(2), c(3)};
-}
-
 engine::SeaCase oblique_sea(double amplitude) {
   engine::SeaCase sea;
   sea.realization.d_omega = 2.0 * std::numbers::pi / 600.0;
@@ -113,16 +93,7 @@ TEST(ModalSubmergenceSim, RunsAreBitwiseReproducibleAcrossThreads) {
   settings.duration = 60.0;
   sim.check(settings, {});
   const auto sea = oblique_sea(0.3);
-  engine::SimulationResult a, b;
-  std::thread ta([&] {
-    auto ws = sim.make_workspace();
-    a = sim.run(sea, settings, {}, *ws);
-  });
-  std::thread tb([&] {
-    auto ws = sim.make_workspace();
-    b = sim.run(sea, settings, {}, *ws);
-  });
-  ta.join(), tb.join();
+  const auto [a, b] = test::run_on_two_threads(sim, sea, settings);
   ASSERT_EQ(a.status, engine::RunStatus::completed) << a.reason;
   ASSERT_EQ(a.series.size(), b.series.size());
   for (std::size_t o = 0; o < a.series.size(); ++o) EXPECT_EQ(a.series[o], b.series[o]) << a.names[o];
@@ -180,8 +151,8 @@ TEST(ModalSubmergenceSim, SmallWavesStillMatchTheTwin) {
           for (std::size_t o = 0; o < outputs.size(); ++o) {
             const auto reference = sim.transfer_function(outputs[o], omega, beta) * amplitude;
             if (outputs[o] == "roll" && std::abs(reference) < 1e-6 * amplitude) continue;
-            const auto measured = fit(result.series[o], settings.dt, we, 200.0);
-            const auto uncorrected = fit(base.series[o], settings.dt, we, 200.0);
+            const auto measured = test::harmonic_fit(result.series[o], settings.dt, we, 200.0);
+            const auto uncorrected = test::harmonic_fit(base.series[o], settings.dt, we, 200.0);
             relative[std::size_t(a)][o] = std::abs(measured - uncorrected) / std::abs(uncorrected);
             const std::string where = outputs[o] + " Fn " + std::to_string(froude) + " heading " +
                                       std::to_string(heading_deg) + " omega " + std::to_string(omega) + " A " +
@@ -332,7 +303,7 @@ TEST(ModalSubmergenceSim, SteepBeamSeaEffectMatchesThePerturbationOfTheRecordedM
     }
   }
   Eigen::Matrix<Complex, 6, 1> df;
-  for (std::size_t i = 0; i < 6; ++i) df(Eigen::Index(i)) = fit(force[i], dt, omega, t0, t1);
+  for (std::size_t i = 0; i < 6; ++i) df(Eigen::Index(i)) = test::harmonic_fit(force[i], dt, omega, t0, t1);
   const auto system = engine::modal_system(s, omega);
   const Eigen::Matrix<Complex, 6, 1> predicted = system.fullPivLu().solve(df);
   std::printf("brute-force heave/sway factors along the motion: %.3f .. %.3f\n", f_min, f_max);
@@ -345,7 +316,8 @@ TEST(ModalSubmergenceSim, SteepBeamSeaEffectMatchesThePerturbationOfTheRecordedM
   // and takes ΔF on the uncorrected motion.
   for (std::size_t o : {0u, 1u, 2u}) {  // sway, heave, roll
     const std::size_t dof = o + 1;
-    const Complex a = fit(base.series[o], dt, omega, t0, t1), b = fit(corrected.series[o], dt, omega, t0, t1);
+    const Complex a = test::harmonic_fit(base.series[o], dt, omega, t0, t1),
+                  b = test::harmonic_fit(corrected.series[o], dt, omega, t0, t1);
     const Complex change = b - a, expected = predicted(Eigen::Index(dof));
     std::printf("%s: response %.5g, change %.5g%+.5gi, predicted %.5g%+.5gi (%.2f %% of the response)\n",
                 outputs[o].c_str(), std::abs(a), change.real(), change.imag(), expected.real(), expected.imag(),

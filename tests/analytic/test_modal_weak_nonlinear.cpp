@@ -21,26 +21,6 @@ namespace {
 
 using namespace seaway;
 
-// Least-squares fit of x(t) = c0 + c1 t + Re{X e^{iωt}} over t ≥ t0: returns X.
-std::complex<double> fit(const std::vector<double>& x, double dt, double omega, double t0) {
-  std::vector<std::array<double, 4>> rows;
-  std::vector<double> rhs;
-  for (std::size_t j = 0; j < x.size(); ++j) {
-    const double t = double(j) * dt;
-    if (t < t0) continue;
-    rows.push_back({1.0, t, std::cos(omega * t), -std::sin(omega * t)});
-    rhs.push_back(x[j]);
-  }
-  Eigen::MatrixXd a(Eigen::Index(rows.size()), 4);
-  Eigen::VectorXd b(Eigen::Index(rows.size()));
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    for (int c = 0; c < 4; ++c) a(Eigen::Index(r), c) = rows[r][std::size_t(c)];
-    b(Eigen::Index(r)) = rhs[r];
-  }
-  const Eigen::Vector4d c = a.colPivHouseholderQr().solve(b);
-  return {c(2), c(3)};
-}
-
 TEST(ModalWeakNonlinearity, SmallBeamAndObliqueWavesApproachTheTwin) {
   const auto vessel = test::merchant_vessel();
   const engine::ModalSimulator sim(vessel, 0.0, {});
@@ -67,7 +47,7 @@ TEST(ModalWeakNonlinearity, SmallBeamAndObliqueWavesApproachTheTwin) {
         // M_b = Rᵀ M, so at roll φ its horizontal bending moment carries −φ M_y of the still-water vertical
         // moment, a first-order term the linear model (in the mean axes) leaves out: added to the reference.
         if (outputs[o] == "hbm_x0") reference -= sim.transfer_function("roll", omega, beta) * amplitude * vbm_still;
-        const auto measured = fit(result.series[o], settings.dt, omega, 200.0);
+        const auto measured = test::harmonic_fit(result.series[o], settings.dt, omega, 200.0);
         // 2 % and 3°, the linear limit's tolerances (issue 5): roll in beam seas off resonance (RAO ≈ 2e-3
         // rad/m) is the small residual of wave moments each ≈ 20× larger, so it checks that the clip's
         // first-order part and the synthesised FK cancel exactly (dynamic_froude_krylov); all are within 1.5 %.
