@@ -41,6 +41,7 @@ struct SimulateArgs {
   std::string command_line;  // for the replay line of a failure
   // Modal model: the submergence correction β′ of seed 000 eq. 39e.
   bool submergence_correction = false;
+  std::string integrator;  // modal model: heun (default) or rk4; the global Cummins model steps with rk4
 };
 
 double positive(const std::string& text, const std::string& key, const std::string& unit) {
@@ -215,6 +216,13 @@ void run_modal(const SimulateArgs& args, Context& ctx) {
                      "--fk-instantaneous or --linear, not both");
   }
   options.fk_instantaneous = args.fk_instantaneous;
+  if (args.integrator == "rk4") {
+    options.integrator = engine::StepperKind::runge_kutta4;
+  } else if (args.integrator.empty() || args.integrator == "heun") {
+    options.integrator = engine::StepperKind::heun;
+  } else {
+    throw InputError({}, "--integrator", args.integrator, "unknown integrator", "heun or rk4");
+  }
   options.model.kernel_gate_rms = positive(args.kernel_gate, "--kernel-gate", "(RMS relative error)");
   const double roll0 = kernels::parse_number(args.initial_roll, "--initial-roll", "|roll| < capsize angle deg");
   if (!(std::abs(roll0) < capsize)) {
@@ -297,6 +305,9 @@ void run_simulate(const SimulateArgs& args, Context& ctx) {
     throw InputError({}, "--fk-instantaneous", "true", "only for the modal model of a vessel file",
                      "VESSEL.toml instead of --wamit");
   }
+  if (!args.integrator.empty() && args.integrator != "rk4") {
+    throw InputError({}, "--integrator", args.integrator, "the global Cummins model steps with rk4", "rk4");
+  }
   if (kernels::parse_number(args.speed, "--speed", "0 m/s (global Cummins model)") != 0.0) {
     throw InputError({}, "--speed", args.speed, "forward speed not supported by the global Cummins model", "0 m/s");
   }
@@ -376,6 +387,9 @@ void add_simulate_command(CLI::App& app, CommandList& commands) {
   cmd->add_option("--kernel-gate", args->kernel_gate,
                   "modal model: largest RMS relative error of a station kernel's rebuilt damping")
       ->capture_default_str();
+  cmd->add_option("--integrator", args->integrator,
+                  "fixed-step scheme: heun (2nd order, 2 evaluations per step; the modal model's default) or rk4 "
+                  "(classical Runge-Kutta, 4 evaluations; the global Cummins model)");
   cmd->add_flag("--submergence-correction", args->submergence_correction,
                 "modal model: modal amplitudes corrected by the wetted/mean shape-function norms (seed 000 eq. 39e); "
                 "off with --linear");

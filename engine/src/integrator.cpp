@@ -29,25 +29,28 @@ void MemoryConvolution::commit(std::span<const double> value) {
       engine_);
 }
 
-RungeKutta4::RungeKutta4(const DynamicModel& model, double h)
+Stepper::Stepper(const DynamicModel& model, double h)
     : h_(h),
-      k1_(model.state_size()),
-      k2_(model.state_size()),
-      k3_(model.state_size()),
-      k4_(model.state_size()),
-      stage_(model.state_size()),
       u_now_(model.memory_inputs()),
       u_stage_(model.memory_inputs()),
       y_now_(model.memory_outputs()),
       y_next_(model.memory_outputs()),
       y_stage_(model.memory_outputs()) {
-  if (!(h > 0.0)) throw std::invalid_argument("RungeKutta4: step must be positive");
+  if (!(h > 0.0)) throw std::invalid_argument("stepper: step must be positive");
 }
 
-// y at a stage after the commit of u_n: weight_next = 1 is t_{n+1} with u_{n+1} = u(stage); 1/2 is the
-// half step, the mean of y_n and y_{n+1} with u_{n+1} = 2 u(stage) − u_n (see the header).
-void RungeKutta4::stage_memory(const DynamicModel& model, std::span<const double> stage, double weight_next,
-                               MemoryConvolution& memory) {
+void Stepper::begin_step(const DynamicModel& model, std::span<const double> state, MemoryConvolution& memory,
+                         std::span<double> memory_at_t) {
+  if (memory.active()) {
+    model.memory_input(state, u_now_);
+    memory.evaluate(u_now_, y_now_);
+    memory.commit(u_now_);
+  }
+  for (std::size_t i = 0; i < memory_at_t.size() && i < y_now_.size(); ++i) memory_at_t[i] = y_now_[i];
+}
+
+void Stepper::stage_memory(const DynamicModel& model, std::span<const double> stage, double weight_next,
+                           MemoryConvolution& memory) {
   if (!memory.active()) return;
   model.memory_input(stage, u_stage_);
   const double extrapolation = 1.0 / weight_next;
@@ -60,16 +63,19 @@ void RungeKutta4::stage_memory(const DynamicModel& model, std::span<const double
   }
 }
 
+RungeKutta4::RungeKutta4(const DynamicModel& model, double h)
+    : Stepper(model, h),
+      k1_(model.state_size()),
+      k2_(model.state_size()),
+      k3_(model.state_size()),
+      k4_(model.state_size()),
+      stage_(model.state_size()) {}
+
 void RungeKutta4::step(const DynamicModel& model, double t, std::span<double> state, MemoryConvolution& memory,
                        std::span<double> memory_at_t) {
   const std::size_t n = state.size();
   const double h = h_;
-  if (memory.active()) {
-    model.memory_input(state, u_now_);
-    memory.evaluate(u_now_, y_now_);
-    memory.commit(u_now_);
-  }
-  for (std::size_t i = 0; i < memory_at_t.size() && i < y_now_.size(); ++i) memory_at_t[i] = y_now_[i];
+  begin_step(model, state, memory, memory_at_t);
   model.derivative(t, state, y_now_, k1_);
   for (std::size_t i = 0; i < n; ++i) stage_[i] = state[i] + 0.5 * h * k1_[i];
   stage_memory(model, stage_, 0.5, memory);
@@ -81,6 +87,26 @@ void RungeKutta4::step(const DynamicModel& model, double t, std::span<double> st
   stage_memory(model, stage_, 1.0, memory);
   model.derivative(t + h, stage_, y_stage_, k4_);
   for (std::size_t i = 0; i < n; ++i) state[i] += h / 6.0 * (k1_[i] + 2.0 * k2_[i] + 2.0 * k3_[i] + k4_[i]);
+}
+
+Heun::Heun(const DynamicModel& model, double h)
+    : Stepper(model, h), k1_(model.state_size()), k2_(model.state_size()), stage_(model.state_size()) {}
+
+void Heun::step(const DynamicModel& model, double t, std::span<double> state, MemoryConvolution& memory,
+                std::span<double> memory_at_t) {
+  const std::size_t n = state.size();
+  const double h = h_;
+  begin_step(model, state, memory, memory_at_t);
+  model.derivative(t, state, y_now_, k1_);
+  for (std::size_t i = 0; i < n; ++i) stage_[i] = state[i] + h * k1_[i];
+  stage_memory(model, stage_, 1.0, memory);
+  model.derivative(t + h, stage_, y_stage_, k2_);
+  for (std::size_t i = 0; i < n; ++i) state[i] += 0.5 * h * (k1_[i] + k2_[i]);
+}
+
+std::unique_ptr<Stepper> make_stepper(StepperKind kind, const DynamicModel& model, double h) {
+  if (kind == StepperKind::heun) return std::make_unique<Heun>(model, h);
+  return std::make_unique<RungeKutta4>(model, h);
 }
 
 }  // namespace seaway::engine

@@ -1040,7 +1040,7 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
   if (need_loads && !combined && !kd->loads.empty()) {
     load_memory = MemoryConvolution(kernels::DirectConvolution(kInputs, nl, kd->loads, settings.dt));
   }
-  RungeKutta4 stepper(model, settings.dt);
+  const auto stepper = make_stepper(options_.integrator, model, settings.dt);
   SimulationResult result;
   result.names = names;
   result.dt = settings.dt;
@@ -1081,7 +1081,7 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
     const auto c0 = model.timed_ ? Clock::now() : Clock::time_point{};
     const double before = model.derivative_seconds_;
     model.record_ = true, model.have_record_ = false;
-    if (n < steps) stepper.step(model, t, state, memory, y);
+    if (n < steps) stepper->step(model, t, state, memory, y);
     model.record_ = false;
     if (model.timed_) conv_seconds += seconds_since(c0) - (model.derivative_seconds_ - before);
     // Outputs at t from the saved state.

@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <complex>
+#include <iostream>
 
 #include "seaway/engine/integrator.hpp"
 
@@ -66,8 +67,10 @@ MemoryConvolution exponential_memory(double h, std::size_t taps) {
   return MemoryConvolution(kernels::PartitionedConvolution(1, 1, {kernel}, h));
 }
 
-double error_at_end(const DynamicModel& model, double h, double t_end, bool memory, double (*exact)(double)) {
-  RungeKutta4 stepper(model, h);
+double error_at_end(const DynamicModel& model, double h, double t_end, bool memory, double (*exact)(double),
+                    StepperKind kind = StepperKind::runge_kutta4) {
+  const auto stepper_ptr = make_stepper(kind, model, h);
+  Stepper& stepper = *stepper_ptr;
   const auto steps = static_cast<std::size_t>(std::llround(t_end / h));
   MemoryConvolution conv = memory ? exponential_memory(h, steps + 1) : MemoryConvolution();
   std::vector<double> state{1.0, 0.0};
@@ -75,10 +78,11 @@ double error_at_end(const DynamicModel& model, double h, double t_end, bool memo
   return std::abs(state[0] - exact(t_end));
 }
 
-double measured_order(const DynamicModel& model, bool memory, double (*exact)(double)) {
-  const double e1 = error_at_end(model, 0.1, 20.0, memory, exact);
-  const double e2 = error_at_end(model, 0.05, 20.0, memory, exact);
-  const double e3 = error_at_end(model, 0.025, 20.0, memory, exact);
+double measured_order(const DynamicModel& model, bool memory, double (*exact)(double),
+                      StepperKind kind = StepperKind::runge_kutta4) {
+  const double e1 = error_at_end(model, 0.1, 20.0, memory, exact, kind);
+  const double e2 = error_at_end(model, 0.05, 20.0, memory, exact, kind);
+  const double e3 = error_at_end(model, 0.025, 20.0, memory, exact, kind);
   EXPECT_GT(e1, e2);
   return 0.5 * (std::log2(e1 / e2) + std::log2(e2 / e3));
 }
@@ -95,8 +99,23 @@ TEST(Integrator, MemoryThroughConvolutionEngineIsSecondOrder) {
   EXPECT_LT(error_at_end(MemoryOscillator(), 0.025, 20.0, true, memory_exact), 1e-4);
 }
 
+// Heun's method (the modal simulator's default stepper) is 2nd order with and without memory.
+TEST(Integrator, HeunIsSecondOrderWithAndWithoutMemory) {
+  const double plain = measured_order(DampedOscillator(), false, damped_exact, StepperKind::heun);
+  const double with_memory = measured_order(MemoryOscillator(), true, memory_exact, StepperKind::heun);
+  std::cout << "Heun: order " << plain << " (damped oscillator), " << with_memory << " (memory oscillator)\n";
+  EXPECT_NEAR(plain, 2.0, 0.3);
+  EXPECT_NEAR(with_memory, 2.0, 0.3);
+  // The memory oscillator's error at h = 0.025 against RK4's (the memory quadrature's part is common to both).
+  const double heun = error_at_end(MemoryOscillator(), 0.025, 20.0, true, memory_exact, StepperKind::heun);
+  const double rk4 = error_at_end(MemoryOscillator(), 0.025, 20.0, true, memory_exact);
+  std::cout << "memory oscillator error at h = 0.025: Heun " << heun << ", RK4 " << rk4 << "\n";
+  EXPECT_LT(heun, 1e-3);
+}
+
 TEST(Integrator, RejectsNonPositiveStep) {
   EXPECT_THROW(RungeKutta4(DampedOscillator(), 0.0), std::invalid_argument);
+  EXPECT_THROW(Heun(DampedOscillator(), -0.1), std::invalid_argument);
 }
 
 }  // namespace

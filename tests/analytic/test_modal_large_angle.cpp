@@ -49,9 +49,11 @@ struct Balance {
   double worst = 0, loss = 0, work = 0;  // max |ΔE − W_nc| [J], E(0) − E(end), −W_nc(end)
 };
 
-Balance energy_balance(const Vessel& vessel, bool large_angle, double dt) {
+Balance energy_balance(const Vessel& vessel, bool large_angle, double dt,
+                       StepperKind stepper = StepperKind::runge_kutta4) {
   ModalSimulatorOptions options;
   options.large_angle_dynamics = large_angle;
+  options.integrator = stepper;
   options.initial.assign(12, 0.0);
   options.initial[3] = 30 * deg, options.initial[4] = 1 * deg;                        // heel 30°, trim 1°
   options.initial[9] = 0.05, options.initial[10] = 0.01, options.initial[11] = 0.02;  // roll, pitch, yaw rates
@@ -82,15 +84,23 @@ TEST(ModalLargeAngle, ThirtyDegreeRollDecayKeepsItsEnergyBalance) {
   auto spec = read_vessel_file(std::string(SEAWAY_SOURCE_DIR) + "/examples/parametric_roll.toml");
   spec.roll_linear = 0.05;  // a decay that loses a good part of its energy in 60 s
   const Vessel vessel = build_vessel(spec);
+  // With RK4 the stepper's share of the balance error is far below the dynamics' (the bound 1e-5 of the loss);
+  // the default Heun stepper is checked at its own (2nd) order.
   const Balance coarse = energy_balance(vessel, true, 0.1), fine = energy_balance(vessel, true, 0.05);
   const Balance small = energy_balance(vessel, false, 0.05);
+  const Balance heun_coarse = energy_balance(vessel, true, 0.1, StepperKind::heun);
+  const Balance heun_fine = energy_balance(vessel, true, 0.05, StepperKind::heun);
   std::cout << "30 deg roll decay, 60 s: loss of mechanical energy " << fine.loss << " J, W_nc " << -fine.work
-            << " J; balance error " << coarse.worst << " (dt 0.1) -> " << fine.worst
-            << " J (dt 0.05); small-angle mass matrix: " << small.worst << " J\n";
+            << " J; balance error, RK4: " << coarse.worst << " (dt 0.1) -> " << fine.worst
+            << " J (dt 0.05); Heun: " << heun_coarse.worst << " -> " << heun_fine.worst
+            << " J; small-angle mass matrix (RK4): " << small.worst << " J\n";
   EXPECT_GT(fine.loss, 0.0);
   EXPECT_LT(fine.worst, 1e-5 * fine.loss);    // measured 1.1 J of 1.05e7 J
   EXPECT_GT(coarse.worst, 2.0 * fine.worst);  // the balance error converges with dt
-  EXPECT_GT(small.worst, 1e-2 * fine.loss);   // the constant mass matrix does not balance at 30° (17 %)
+  // Heun's method, 2nd order: measured 10492 -> 1953 J (ratio 5.4; 2nd order gives 4).
+  EXPECT_LT(heun_fine.worst, 1e-3 * fine.loss);
+  EXPECT_GT(heun_coarse.worst, 3.0 * heun_fine.worst);
+  EXPECT_GT(small.worst, 1e-2 * fine.loss);  // the constant mass matrix does not balance at 30° (17 %)
 }
 
 }  // namespace

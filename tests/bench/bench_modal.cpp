@@ -5,7 +5,9 @@
 // synthesis, memory convolution, FK/hydrostatics and the rest: for the weakly nonlinear model, with
 // --linear, and with the convolution as a direct sum (and the ratio to the partitioned FFT engine).
 //
-//   build/tests/bench/bench_modal [--duration S] [--realizations N] [--no-direct] [--submergence]
+//   build/tests/bench/bench_modal [--duration S] [--realizations N] [--no-direct] [--no-linear] [--rk4]
+//                                 [--submergence] [--fk-instantaneous]
+// The default stepper is Heun's method; --rk4 adds the row of the classical RK4 stepper and the ratio.
 
 #include <tbb/global_control.h>
 
@@ -75,11 +77,13 @@ int main(int argc, char** argv) {
   bool with_fk = false;     // --fk-instantaneous: add the rows of the FK option on the instantaneous contour
   // --submergence: add the row of the submergence-corrected model.
   bool with_submergence = false;
+  bool with_rk4 = false;  // --rk4: add the row of the classical RK4 stepper (4 evaluations per step)
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--no-direct") == 0) with_direct = false;
     if (std::strcmp(argv[i], "--no-linear") == 0) with_linear = false;
     if (std::strcmp(argv[i], "--fk-instantaneous") == 0) with_fk = true;
     if (std::strcmp(argv[i], "--submergence") == 0) with_submergence = true;
+    if (std::strcmp(argv[i], "--rk4") == 0) with_rk4 = true;
     if (i + 1 == argc) break;
     if (std::strcmp(argv[i], "--duration") == 0) duration = std::stod(argv[i + 1]);
     if (std::strcmp(argv[i], "--realizations") == 0) realizations = std::stoi(argv[i + 1]);
@@ -122,6 +126,15 @@ int main(int argc, char** argv) {
     print("weakly nonlinear + submergence correction", with_beta);
     std::printf("submergence correction / weakly nonlinear: total %.2f, cpu %.2f\n",
                 with_beta.t.total / nonlinear.t.total, with_beta.cpu / nonlinear.cpu);
+  }
+  if (with_rk4) {  // the default stepper is Heun's method (docs/time_domain.md "Model and stepper")
+    engine::ModalSimulatorOptions rk4_options;
+    rk4_options.integrator = engine::StepperKind::runge_kutta4;
+    const engine::ModalSimulator rk4(vessel, speed, rk4_options);
+    const auto classical = measure(rk4, sea, settings, realizations);
+    print("weakly nonlinear, RK4 stepper", classical);
+    std::printf("RK4 / Heun: total %.2f, cpu %.2f\n", classical.t.total / nonlinear.t.total,
+                classical.cpu / nonlinear.cpu);
   }
   if (with_linear) {
     settings.linear = true;

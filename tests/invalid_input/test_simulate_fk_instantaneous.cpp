@@ -33,4 +33,20 @@ TEST(SimulateFkInstantaneousInput, NotWithTheCumminsModel) {
             "allowed: VESSEL.toml instead of --wamit\n");
 }
 
+TEST(SimulateIntegratorInput, UnknownScheme) {
+  const auto r =
+      run_cli("simulate " + vessel + " --regular --amplitude 1 --omega 0.6 --duration 100 --integrator euler");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "seaway: error: command line: --integrator = euler: unknown integrator; allowed: heun or rk4\n");
+}
+
+TEST(SimulateIntegratorInput, CumminsModelStepsWithRk4) {
+  const auto r = run_cli(
+      "simulate --wamit nowhere/sphere --mass-file body.txt --regular --amplitude 1 --omega 0.6 --integrator heun");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(
+      r.err,
+      "seaway: error: command line: --integrator = heun: the global Cummins model steps with rk4; allowed: rk4\n");
+}
+
 }  // namespace

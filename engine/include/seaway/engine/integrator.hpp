@@ -57,25 +57,66 @@ class MemoryConvolution {
   std::variant<std::monostate, kernels::PartitionedConvolution, kernels::DirectConvolution> engine_;
 };
 
-/// Classical 4-stage Runge–Kutta (Kutta 1901) with a fixed step and preallocated stage buffers.
-class RungeKutta4 {
+/// The explicit fixed-step schemes of the engine (docs/time_domain.md "Model and stepper").
+enum class StepperKind {
+  runge_kutta4,  ///< classical 4-stage Runge–Kutta: 4th order without memory, 2nd with (4 evaluations per step)
+  heun,          ///< Heun's method (explicit trapezoidal rule): 2nd order with or without memory (2 per step)
+};
+
+/// A fixed-step explicit Runge–Kutta stepper driving the model's convolution memory through the engine's
+/// stage interface: the step's initial input u_n is committed once, at stage 1.
+class Stepper {
  public:
-  /// A stepper for `model` with step h [s]; throws std::invalid_argument for h ≤ 0.
-  RungeKutta4(const DynamicModel& model, double h);
+  virtual ~Stepper() = default;
   /// Advances `state` from t to t + h; `memory` must have been built with the same h and be at the step
   /// index t/h (it is committed once here). Returns the memory outputs y(t) of stage 1 in `memory_at_t`
   /// when it is non-empty (for reporting forces at t).
-  void step(const DynamicModel& model, double t, std::span<double> state, MemoryConvolution& memory,
-            std::span<double> memory_at_t = {});
+  virtual void step(const DynamicModel& model, double t, std::span<double> state, MemoryConvolution& memory,
+                    std::span<double> memory_at_t = {}) = 0;
   /// The step [s].
   [[nodiscard]] double h() const { return h_; }
 
- private:
+ protected:
+  Stepper(const DynamicModel& model, double h);
+  /// Stage 1: y_n = evaluate(u_n), then commit(u_n); y_n left in y_now_ and copied to `memory_at_t`.
+  void begin_step(const DynamicModel& model, std::span<const double> state, MemoryConvolution& memory,
+                  std::span<double> memory_at_t);
+  /// y at a later stage, in y_stage_: weight_next = 1 is t_{n+1} with u_{n+1} = u(stage); 1/2 is the half
+  /// step, the mean of y_n and y_{n+1} with u_{n+1} = 2 u(stage) − u_n.
   void stage_memory(const DynamicModel& model, std::span<const double> stage, double weight_next,
                     MemoryConvolution& memory);
   double h_;
-  std::vector<double> k1_, k2_, k3_, k4_, stage_;
   std::vector<double> u_now_, u_stage_, y_now_, y_next_, y_stage_;
 };
+
+/// Classical 4-stage Runge–Kutta (Kutta 1901) with a fixed step and preallocated stage buffers.
+class RungeKutta4 final : public Stepper {
+ public:
+  /// A stepper for `model` with step h [s]; throws std::invalid_argument for h ≤ 0.
+  RungeKutta4(const DynamicModel& model, double h);
+  void step(const DynamicModel& model, double t, std::span<double> state, MemoryConvolution& memory,
+            std::span<double> memory_at_t = {}) override;
+
+ private:
+  std::vector<double> k1_, k2_, k3_, k4_, stage_;
+};
+
+/// Heun's method, the explicit trapezoidal rule (Heun 1900; Hairer, Nørsett & Wanner, Solving ODEs I, §II.1):
+/// k1 = f(t_n, x_n), k2 = f(t_n + h, x_n + h k1), x_{n+1} = x_n + h (k1 + k2)/2. Both stages sit on the
+/// step grid, so the memory is read exactly where the engine samples it (stage 2 evaluates step n + 1 with its
+/// predicted input) and no half-step wave samples are needed. Second order with or without memory.
+class Heun final : public Stepper {
+ public:
+  /// A stepper for `model` with step h [s]; throws std::invalid_argument for h ≤ 0.
+  Heun(const DynamicModel& model, double h);
+  void step(const DynamicModel& model, double t, std::span<double> state, MemoryConvolution& memory,
+            std::span<double> memory_at_t = {}) override;
+
+ private:
+  std::vector<double> k1_, k2_, stage_;
+};
+
+/// The stepper of `kind` for `model` with step h [s].
+std::unique_ptr<Stepper> make_stepper(StepperKind kind, const DynamicModel& model, double h);
 
 }  // namespace seaway::engine

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "seaway/engine/frank_close_fit.hpp"
+#include "seaway/engine/integrator.hpp"
 #include "seaway/engine/mass_model.hpp"
 #include "seaway/engine/simulator.hpp"
 #include "seaway/engine/strip_theory.hpp"
@@ -206,6 +207,9 @@ struct ModalSimulatorOptions {
   bool submergence_correction = false;
   /// Test hook: with submergence_correction, f ≡ 1 (the correction's machinery with β′ = β exactly).
   bool submergence_unit_factors = false;
+  /// The fixed-step scheme (docs/time_domain.md "Model and stepper"): Heun's 2nd-order method, two model
+  /// evaluations per step, or classical RK4 (four). With the memory both are 2nd order.
+  StepperKind integrator = StepperKind::heun;
 };
 
 /// Wall-time split of the last run() of a workspace [s].
