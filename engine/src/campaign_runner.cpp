@@ -158,7 +158,7 @@ db::RealizationRecord CampaignModels::simulate(const db::TaskKey& key, Simulator
     environment.g = spec.g, environment.rho = spec.rho;
     const double nyquist = std::numbers::pi / settings.dt - 2 * std::numbers::pi / sea.repeat_period;
     (void)spectra::drop_fast_encounter_components(sea.realization, c.speed, sea.heading, environment, nyquist);
-    const auto result = simulators[speed]->run(sea, settings, outputs, workspace);
+    auto result = simulators[speed]->run(sea, settings, outputs, workspace);
     if (result.status != RunStatus::completed) {
       record.status = db::RealizationStatus::failed;
       record.failure_reason = std::string(to_string(result.status)) + ": " + result.reason;
@@ -170,6 +170,7 @@ db::RealizationRecord CampaignModels::simulate(const db::TaskKey& key, Simulator
         }
       }
     }
+    workspace.recycle(std::move(result));
   } catch (const std::exception& error) {
     record.status = db::RealizationStatus::failed;
     record.statistics.clear();

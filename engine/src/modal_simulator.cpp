@@ -1044,9 +1044,8 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
   SimulationResult result;
   result.names = names;
   result.dt = settings.dt;
-  result.series.assign(names.size(), {});
   const auto steps = static_cast<std::size_t>(std::llround(settings.duration / settings.dt));
-  for (auto& s : result.series) s.reserve(steps + 1);
+  result.series = workspace.take_series(names.size(), steps + 1);  // recycled by the caller where it can
   std::vector<double> state(model.state_size(), 0.0);
   std::copy(options_.initial.begin(), options_.initial.end(), state.begin());
   std::vector<double> y(model.memory_outputs(), 0.0), u(model.memory_inputs(), 0.0), saved(state.size()),

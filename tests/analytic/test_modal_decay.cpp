@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -301,6 +302,31 @@ TEST(ModalDecay, RunsAreBitwiseReproducibleAcrossThreads) {
   const auto [a, b] = test::run_on_two_threads(sim, sea, settings);
   ASSERT_EQ(a.series.size(), b.series.size());
   for (std::size_t o = 0; o < a.series.size(); ++o) EXPECT_EQ(a.series[o], b.series[o]) << a.names[o];
+}
+
+// A result handed back to the workspace (SimulatorWorkspace::recycle, as campaign workers and the benchmark do)
+// is reused by the next run without changing a bit of it: the series memory is the recycled one.
+TEST(ModalDecay, RecycledResultSeriesAreReusedAndChangeNothing) {
+  const auto vessel = test::merchant_vessel(15, 0.05);
+  const engine::ModalSimulator sim(vessel, 5.0, {});
+  engine::RunSettings settings;
+  settings.dt = 0.05;
+  settings.duration = 60.0;
+  auto ws = sim.make_workspace();
+  const auto first = sim.run_regular(1.0, 0.6, 150.0 * std::numbers::pi / 180.0, settings, {}, *ws);
+  auto copy = first;
+  std::vector<const double*> buffers;
+  for (const auto& x : copy.series) buffers.push_back(x.data());
+  ws->recycle(std::move(copy));
+  EXPECT_TRUE(copy.series.empty());
+  const auto second = sim.run_regular(1.0, 0.6, 150.0 * std::numbers::pi / 180.0, settings, {}, *ws);
+  ASSERT_EQ(second.series.size(), first.series.size());
+  std::size_t reused = 0;
+  for (std::size_t o = 0; o < second.series.size(); ++o) {
+    EXPECT_EQ(second.series[o], first.series[o]) << second.names[o];
+    reused += std::count(buffers.begin(), buffers.end(), second.series[o].data());
+  }
+  EXPECT_EQ(reused, second.series.size());
 }
 
 }  // namespace

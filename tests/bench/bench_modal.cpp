@@ -42,17 +42,18 @@ Figures measure(const engine::ModalSimulator& sim, const engine::SeaCase& sea, e
   // One realization outside the timing: it builds the per-condition transfer-function table (shared by
   // every realization of a condition) and the workspace's buffers, as the first realization of a campaign.
   const auto first = std::chrono::steady_clock::now();
-  (void)sim.run(sea, settings, outputs, *workspace);
+  workspace->recycle(sim.run(sea, settings, outputs, *workspace));  // as a campaign worker does
   std::printf("  first realization (builds the per-condition table and buffers): wall %.3f s\n",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - first).count());
   Figures sum;
   for (int r = 0; r < realizations; ++r) {
     const std::clock_t c0 = std::clock();
-    const auto result = sim.run(sea, settings, outputs, *workspace);
+    auto result = sim.run(sea, settings, outputs, *workspace);
     const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     sum.cpu += cpu / realizations;
     sum.cpu_min = r == 0 ? cpu : std::min(sum.cpu_min, cpu);
     if (result.status != engine::RunStatus::completed) std::printf("  run failed: %s\n", result.reason.c_str());
+    workspace->recycle(std::move(result));
     const auto t = engine::ModalSimulator::timings(*workspace);
     sum.t.synthesis += t.synthesis / realizations, sum.t.convolution += t.convolution / realizations;
     sum.t.hydrostatics += t.hydrostatics / realizations, sum.t.total += t.total / realizations;

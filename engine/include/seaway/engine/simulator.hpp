@@ -28,18 +28,18 @@ enum class RunStatus { completed, non_finite, diverged, capsized };
 
 /// The sea of one realization as the ship meets it.
 struct SeaCase {
-  spectra::Realization realization;  ///< wave components, directions relative to the mean wave direction
+  spectra::Realization realization;    ///< wave components, directions relative to the mean wave direction
   double heading = 3.141592653589793;  ///< mean wave heading β [rad] (DESIGN §3: 0 following, π head seas)
-  double repeat_period = 10800.0;    ///< T_repeat of the realization's frequency grid [s]
+  double repeat_period = 10800.0;      ///< T_repeat of the realization's frequency grid [s]
 };
 
 /// How one realization is integrated.
 struct RunSettings {
-  double dt = 0.05;             ///< time step [s], also the output sampling step
-  double duration = 3600.0;     ///< simulated time [s]
-  double ramp = 20.0;           ///< ramp-in time of the sea [s]
-  double transient = 0.0;       ///< time before which nothing enters statistics [s] (callers skip it)
-  bool linear = false;          ///< every nonlinear part off (the model's frequency-domain twin solves exactly this)
+  double dt = 0.05;          ///< time step [s], also the output sampling step
+  double duration = 3600.0;  ///< simulated time [s]
+  double ramp = 20.0;        ///< ramp-in time of the sea [s]
+  double transient = 0.0;    ///< time before which nothing enters statistics [s] (callers skip it)
+  bool linear = false;       ///< every nonlinear part off (the model's frequency-domain twin solves exactly this)
   double capsize_angle = 1.0471975511965976;  ///< |roll| beyond this ends the run as capsized [rad] (60°)
 };
 
@@ -53,10 +53,19 @@ struct SimulationResult {
   std::string reason;     ///< what ended the run early (empty when completed)
 };
 
-/// Per-thread scratch of a simulator (FFT buffers, convolution state). Opaque to callers.
+/// Per-thread scratch of a simulator (FFT buffers, convolution state). Opaque to callers, apart from the
+/// optional recycling of finished results.
 class SimulatorWorkspace {
  public:
   virtual ~SimulatorWorkspace() = default;
+  /// Hands a result the caller no longer needs back, so that the next run() writes its series into memory
+  /// that is already mapped (a one-hour run's 21 series are 12 MB: fresh pages cost ≈ 3 % of a realization).
+  void recycle(SimulationResult&& result);
+  /// `count` empty series, each with at least `capacity` values reserved, recycled ones first (for run()).
+  [[nodiscard]] std::vector<std::vector<double>> take_series(std::size_t count, std::size_t capacity);
+
+ private:
+  std::vector<std::vector<double>> recycled_;
 };
 
 /// A time-domain model of one vessel at one speed, ready to run realizations.
