@@ -415,4 +415,129 @@ std::vector<double> direct_convolution(std::span<const double> kernel, std::span
   return y;
 }
 
+namespace {
+
+std::size_t used_count(const std::vector<ConvolutionKernel>& kernels, std::size_t ConvolutionKernel::*index,
+                       std::size_t count) {
+  std::vector<bool> used(count, false);
+  for (const auto& kernel : kernels) used[kernel.*index] = true;
+  return static_cast<std::size_t>(std::count(used.begin(), used.end(), true));
+}
+
+// The FFT length P of the least estimated work per output sample of a long series: per block of
+// B = P − L + 1 samples, one real FFT of length P per used input and per used output
+// (2.5 P log2 P flops each) and one complex multiply-add (8 flops) per kernel and bin.
+std::size_t series_fft_length(std::size_t length, std::size_t ffts, std::size_t kernels) {
+  std::size_t best = 0;
+  double best_cost = 0;
+  for (std::size_t p = std::bit_ceil(std::max<std::size_t>(length, 2)); p <= (std::size_t{1} << 22); p *= 2) {
+    const double n = static_cast<double>(p);
+    const double work = double(ffts) * 2.5 * n * std::log2(n) + double(kernels) * 8.0 * (n / 2 + 1);
+    const double cost = work / double(p - length + 1);
+    if (best == 0 || cost < best_cost) best = p, best_cost = cost;
+  }
+  return best;
+}
+
+std::size_t checked_series_fft_length(std::size_t requested, const std::vector<ConvolutionKernel>& kernels,
+                                      std::size_t inputs, std::size_t outputs) {
+  const std::size_t length = max_length(kernels);
+  if (requested == 0) {
+    const std::size_t ffts = used_count(kernels, &ConvolutionKernel::input, inputs) +
+                             used_count(kernels, &ConvolutionKernel::output, outputs);
+    return series_fft_length(length, ffts, kernels.size());
+  }
+  if (requested < 2 || !is_power_of_two(requested) || requested < length) {
+    throw std::invalid_argument(
+        "SeriesConvolution: fft_length must be a power of two >= 2 and >= the longest kernel (" +
+        std::to_string(length) + " taps)");
+  }
+  return requested;
+}
+
+const std::vector<ConvolutionKernel>& checked(std::size_t inputs, std::size_t outputs,
+                                              const std::vector<ConvolutionKernel>& kernels) {
+  check_kernels(inputs, outputs, kernels);
+  return kernels;
+}
+
+}  // namespace
+
+SeriesConvolution::SeriesConvolution(std::size_t inputs, std::size_t outputs, std::vector<ConvolutionKernel> kernels,
+                                     double dt, std::size_t fft_length)
+    : inputs_(inputs),
+      outputs_(outputs),
+      length_(max_length(checked(inputs, outputs, kernels))),
+      fft_length_(checked_series_fft_length(fft_length, kernels, inputs, outputs)),
+      kernels_(std::move(kernels)),
+      input_slot_(inputs, 0),
+      forward_(fft_length_),
+      inverse_(fft_length_) {
+  std::stable_sort(kernels_.begin(), kernels_.end(),
+                   [](const ConvolutionKernel& a, const ConvolutionKernel& b) { return a.output < b.output; });
+  std::vector<bool> used(inputs_, false);
+  for (const auto& kernel : kernels_) used[kernel.input] = true;
+  for (std::size_t j = 0; j < inputs_; ++j) {
+    if (used[j]) input_slot_[j] = used_inputs_.size(), used_inputs_.push_back(j);
+  }
+  // K̂_k = Δt/P · FFT_P(K_k): the inverse FFT is unnormalised (fft.hpp).
+  const std::size_t bins = fft_length_ / 2 + 1;
+  FftBuffer<double> taps(fft_length_);
+  const double scale = dt / static_cast<double>(fft_length_);
+  for (auto& kernel : kernels_) {
+    taps.zero();
+    std::copy(kernel.taps.begin(), kernel.taps.end(), taps.data());
+    FftBuffer<Complex> spectrum(bins);
+    forward_.execute(taps, spectrum);
+    for (std::size_t bin = 0; bin < bins; ++bin) spectrum[bin] *= scale;
+    kernel_spectra_.push_back(std::move(spectrum));
+    kernel.taps = {};
+  }
+}
+
+void SeriesConvolution::convolve(const std::vector<std::vector<double>>& x, std::vector<std::vector<double>>& y) const {
+  if (x.size() != inputs_) throw std::invalid_argument("SeriesConvolution::convolve: one series per input expected");
+  const std::size_t samples = used_inputs_.empty() ? 0 : x[used_inputs_.front()].size();
+  for (std::size_t j : used_inputs_) {
+    if (x[j].size() != samples) {
+      throw std::invalid_argument("SeriesConvolution::convolve: input " + std::to_string(j) + " has " +
+                                  std::to_string(x[j].size()) + " samples, input " +
+                                  std::to_string(used_inputs_.front()) + " " + std::to_string(samples));
+    }
+  }
+  y.resize(outputs_);
+  for (auto& series : y) {
+    series.resize(samples);
+    std::fill(series.begin(), series.end(), 0.0);
+  }
+  const std::size_t p = fft_length_, bins = p / 2 + 1, b = block();
+  FftBuffer<double> time(p);
+  FftBuffer<Complex> sum(bins);
+  std::vector<FftBuffer<Complex>> spectra;
+  for (std::size_t s = 0; s < used_inputs_.size(); ++s) spectra.emplace_back(bins);
+  for (std::size_t start = 0; start < samples; start += b) {
+    // The block x[start, start + B) of every used input, zero-padded to P (no wrap-around: B + L − 1 = P).
+    const std::size_t count = std::min(b, samples - start);
+    for (std::size_t s = 0; s < used_inputs_.size(); ++s) {
+      const double* source = x[used_inputs_[s]].data() + start;
+      std::copy(source, source + count, time.data());
+      std::fill(time.data() + count, time.data() + p, 0.0);
+      forward_.execute(time, spectra[s]);
+    }
+    // Per output: Σ_k K̂_k X̂_j(k), one inverse FFT, overlap-added into y[start, start + B + L − 1).
+    const std::size_t span = std::min(count + length_ - 1, samples - start);
+    for (std::size_t k = 0; k < kernels_.size();) {
+      const std::size_t output = kernels_[k].output;
+      sum.zero();
+      for (; k < kernels_.size() && kernels_[k].output == output; ++k) {
+        multiply_accumulate(as_doubles(kernel_spectra_[k]), as_doubles(spectra[input_slot_[kernels_[k].input]]),
+                            as_doubles(sum), bins);
+      }
+      inverse_.execute(sum, time);
+      double* target = y[output].data() + start;
+      for (std::size_t q = 0; q < span; ++q) target[q] += time[q];
+    }
+  }
+}
+
 }  // namespace seaway::kernels

@@ -122,4 +122,47 @@ class DirectConvolution {
 [[nodiscard]] std::vector<double> direct_convolution(std::span<const double> kernel, std::span<const double> x,
                                                      double dt);
 
+/// The same sum over whole, already known series (a post-run convolution, docs/convolution.md "One-shot
+/// series convolution"):
+///
+///   y_i[n] = Δt · Σ_k∈kernels(i) Σ_{m=0}^{L_k−1} K_k[m] x_{j(k)}[n − m],   n = 0..N−1,  x[n < 0] = 0,
+///
+/// by FFT block convolution (overlap-add): the series are cut into blocks of B = P − L + 1 samples, each
+/// block of each used input is transformed once (zero-padded to the FFT length P, a power of two), the
+/// spectra are multiplied by the kernel spectra and summed per output in the frequency domain, and every
+/// output block is transformed back once. The kernel spectra are made once, at construction, so one engine
+/// serves any number of series of any length; a series with N + L − 1 ≤ P is a single one-shot transform.
+/// convolve() is const and thread-safe (FFTW's new-array execution, scratch buffers per call).
+class SeriesConvolution {
+ public:
+  /// An engine with `inputs` inputs, `outputs` outputs and time step `dt` [s] (the Δt factor of the sum).
+  /// `fft_length` P: 0 chooses the power of two of the least estimated work per output sample for a long
+  /// series; otherwise a power of two ≥ the longest kernel L. Throws std::invalid_argument on an index out of
+  /// range, an empty kernel list or an invalid `fft_length`.
+  SeriesConvolution(std::size_t inputs, std::size_t outputs, std::vector<ConvolutionKernel> kernels, double dt,
+                    std::size_t fft_length = 0);
+
+  /// Convolves the series x[j] = x_j[0..N−1] (`x.size()` = inputs; every input a kernel reads must hold the
+  /// same number N of samples, unused inputs may be empty) into y[i] = y_i[0..N−1] [output unit]: `y` is
+  /// resized to `outputs` series of N samples, each overwritten (an output without kernels is zero). Reuse
+  /// `y` from call to call to avoid reallocating. Throws std::invalid_argument on mismatched series.
+  void convolve(const std::vector<std::vector<double>>& x, std::vector<std::vector<double>>& y) const;
+
+  /// The FFT length P [samples].
+  [[nodiscard]] std::size_t fft_length() const { return fft_length_; }
+  /// The new samples per block, B = P − L + 1.
+  [[nodiscard]] std::size_t block() const { return fft_length_ - length_ + 1; }
+  /// The longest kernel length L [taps].
+  [[nodiscard]] std::size_t length() const { return length_; }
+
+ private:
+  std::size_t inputs_, outputs_, length_, fft_length_;
+  std::vector<ConvolutionKernel> kernels_;                       // sorted by output (taps dropped after the transform)
+  std::vector<std::size_t> used_inputs_;                         // the inputs some kernel reads, ascending
+  std::vector<std::size_t> input_slot_;                          // [input] its index in used_inputs_
+  std::vector<FftBuffer<std::complex<double>>> kernel_spectra_;  // [kernel] Δt/P · FFT_P(K), P/2 + 1 bins
+  RealForwardFft forward_;
+  RealInverseFft inverse_;
+};
+
 }  // namespace seaway::kernels
