@@ -52,15 +52,18 @@ std::string cut_suffix(double x) {
 // at zero frequency; the twin leaves it out too (docs/time_domain.md "Forward-speed terms").
 // Inputs: η̇ (0..5), η (6..11), ∫η dt (12..17, kept for that term; no kernel reads it now); outputs the six
 // generalised forces (global) and the five loads per cut (loads), the station sums done on the taps.
-// `combined` is `global` followed by `loads` with their outputs moved up by 6: one engine for both, so the
-// input blocks are transformed once (the per-output sums are the same as with two engines, term by term).
+// The dynamics need only `global` (streamed, at every Runge-Kutta stage); the loads' memory is reported at
+// the step times only, so it is convolved once after the run over the whole input series by `load_series`
+// (docs/time_domain.md "Loads' memory after the run"), whose kernel spectra are made here once per dt.
 struct KernelData {
-  std::vector<kernels::ConvolutionKernel> global, loads, combined;
+  std::vector<kernels::ConvolutionKernel> global, loads;
+  std::shared_ptr<const kernels::SeriesConvolution> load_series;  // null without load kernels
 };
 
 constexpr std::size_t kInputs = 18;
 
-KernelData assemble_kernels(const ModalSections& s, const std::vector<StationKernels>& station_kernels, double speed) {
+KernelData assemble_kernels(const ModalSections& s, const std::vector<StationKernels>& station_kernels, double speed,
+                            double dt) {
   const auto& st = s.stations();
   const std::size_t n = st.size(), cuts = s.cuts().size();
   std::size_t length = 0;
@@ -128,11 +131,9 @@ KernelData assemble_kernels(const ModalSections& s, const std::vector<StationKer
     }
     return kernels;
   };
-  KernelData out{pack(global), pack(loads), {}};
-  out.combined = out.global;
-  for (auto kernel : out.loads) {
-    kernel.output += 6;
-    out.combined.push_back(std::move(kernel));
+  KernelData out{pack(global), pack(loads), nullptr};
+  if (!out.loads.empty()) {
+    out.load_series = std::make_shared<const kernels::SeriesConvolution>(kInputs, 5 * cuts, out.loads, dt);
   }
   return out;
 }
@@ -576,6 +577,11 @@ class ModalWorkspace final : public SimulatorWorkspace {
   spectra::SynthesisGrid synthesizer_grid;
   std::vector<std::vector<Complex>> coefficients;
   std::vector<std::vector<double>> spare_series;
+  // The loads' memory after the run (integrate()): the memory input series [input][step] (only the inputs the
+  // load kernels read are filled), the Euler angles of the saved states (3 per step, nonlinear model) and the
+  // convolved memory loads [load][step]; about 35 series of T/dt doubles, kept from run to run.
+  std::vector<std::vector<double>> load_inputs, load_memory;
+  std::vector<double> load_angles;
 
   spectra::Synthesizer& synthesizer_for(const spectra::SynthesisGrid& grid) {
     const auto& g = synthesizer_grid;
@@ -735,7 +741,8 @@ void ModalSimulator::check(const RunSettings& settings, std::span<const std::str
   if (!cache_->kernels.count(settings.dt)) {
     auto& station = cache_->station[settings.dt];
     if (!station) station = std::make_shared<const std::vector<StationKernels>>(sections_.kernels(settings.dt));
-    cache_->kernels[settings.dt] = std::make_shared<const KernelData>(assemble_kernels(sections_, *station, speed_));
+    cache_->kernels[settings.dt] =
+        std::make_shared<const KernelData>(assemble_kernels(sections_, *station, speed_, settings.dt));
   }
 }
 
@@ -1000,14 +1007,16 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
   for (const auto& name : names) specs.push_back(resolve(all, name));
   const std::size_t nl = 5 * sections_.cuts().size();
   const bool need_loads = std::any_of(specs.begin(), specs.end(), [](const OutputSpec& s) { return s.load >= 0; });
-  // One engine for the global memory forces and (when a load is asked for) the loads' memory: outputs 0..5
-  // the forces, 6.. the loads. It is committed once per step with the state at t_n, which is also when the
-  // loads are reported.
-  // The direct sum costs O(L) per kernel per evaluate(), so there the loads keep their own engine, evaluated
-  // once per step instead of at every stage.
-  const bool combined = need_loads && !options_.direct_sum;
-  const auto& memory_kernels = combined ? kd->combined : kd->global;
-  const std::size_t memory_outputs = combined ? 6 + nl : 6;
+  // The streamed engine carries the six global memory forces only (outputs 0..5), which the dynamics need at
+  // every stage. The loads' memory y_loads[n] = Δt Σ_k Σ_m K_k[m] x_j(k)[n − m], with x[n] the memory input of
+  // the saved state at t_n, is needed at the step times only: the inputs are stored per step and convolved
+  // once after the run (kd->load_series), then added to the loads (rotated to body axes in the nonlinear
+  // model). The direct-sum mode (the benchmark's reference) keeps a DirectConvolution of the loads, evaluated
+  // and committed once per step.
+  const auto& memory_kernels = kd->global;
+  constexpr std::size_t memory_outputs = 6;
+  auto& ws = dynamic_cast<ModalWorkspace&>(workspace);
+  const bool loads_after_run = need_loads && !options_.direct_sum && kd->load_series;
   ModalDynamics model(sections_, speed_, settings.linear, cache_->polygons, wave.global, wave.zeta, wave.slope,
                       wave.half_step, wave.midpoints, settings.ramp, memory_outputs);
   const bool want_energy = std::any_of(specs.begin(), specs.end(), [](const OutputSpec& s) { return s.energy >= 0; });
@@ -1037,8 +1046,13 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
     }
   }
   MemoryConvolution load_memory;
-  if (need_loads && !combined && !kd->loads.empty()) {
+  if (need_loads && options_.direct_sum && !kd->loads.empty()) {
     load_memory = MemoryConvolution(kernels::DirectConvolution(kInputs, nl, kd->loads, settings.dt));
+  }
+  if (loads_after_run) {
+    ws.load_inputs.resize(kInputs);
+    for (auto& series : ws.load_inputs) series.clear();
+    ws.load_angles.clear();
   }
   RungeKutta4 stepper(model, settings.dt);
   SimulationResult result;
@@ -1108,8 +1122,10 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
         load_memory.evaluate(u, y_loads);
         load_memory.commit(u);
         if (model.timed_) conv_seconds += seconds_since(c1);
-      } else if (combined && memory.active()) {
-        std::copy_n(y.begin() + 6, nl, y_loads.begin());
+      } else if (loads_after_run) {  // y_loads stays 0 here; the memory part is added after the run
+        model.memory_input(saved, u);
+        for (std::size_t input : kd->load_series->used_inputs()) ws.load_inputs[input].push_back(u[input]);
+        if (!settings.linear) ws.load_angles.insert(ws.load_angles.end(), saved.begin() + 3, saved.begin() + 6);
       }
       for (std::size_t c = 0; c < sections_.cuts().size(); ++c) {
         const auto l = modal_detail::cut_loads(sections_, c, d, speed_);
@@ -1176,9 +1192,40 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
     }
     if (n == steps) break;
   }
+  // The loads' memory over the steps run (fewer than steps + 1 after a failure), added to the loads asked
+  // for: in the nonlinear model rotated as the rest, F_b += Rᵀ (0, hsf, vsf) and M_b += Rᵀ (tm, vbm, hbm) (the
+  // memory has no axial part), which is exactly the rotation of the sum by linearity.
+  double after_run_seconds = 0;
+  if (loads_after_run) {
+    const auto c2 = Clock::now();
+    kd->load_series->convolve(ws.load_inputs, ws.load_memory);
+    const auto& ym = ws.load_memory;
+    const std::size_t run = ym.empty() ? 0 : ym.front().size();
+    for (std::size_t k = 0; k < run; ++k) {
+      Eigen::Matrix3d rt = Eigen::Matrix3d::Identity();
+      if (!settings.linear) {
+        const double* a = &ws.load_angles[3 * k];
+        rt = rotation_matrix(EulerAngles(a[0], a[1], a[2])).transpose();
+      }
+      for (std::size_t o = 0; o < specs.size(); ++o) {
+        if (specs[o].load < 0) continue;
+        const auto i = std::size_t(specs[o].load), c = i / 5, q = i % 5;
+        if (settings.linear) {
+          result.series[o][k] += ym[i][k];
+          continue;
+        }
+        const auto at = [&](std::size_t p) { return ym[5 * c + p][k]; };
+        const Eigen::Vector3d v = q < 2 ? Eigen::Vector3d(0.0, at(1), at(0)) : Eigen::Vector3d(at(2), at(3), at(4));
+        const Eigen::Vector3d body = rt * v;
+        result.series[o][k] += q == 0 ? body.z() : q == 1 ? body.y() : body(Eigen::Index(q - 2));
+      }
+    }
+    after_run_seconds = seconds_since(c2);
+  }
   timings.synthesis = wave.synthesis_seconds;
   timings.hydrostatics = double(kTimingStride) * model.hydro_seconds_;
-  timings.convolution = double(kTimingStride) * conv_seconds;
+  // The convolution: the streamed engine's (sampled) and the loads' after the run (measured in full).
+  timings.convolution = double(kTimingStride) * conv_seconds + after_run_seconds;
   timings.total = wave.synthesis_seconds + seconds_since(start);
   return result;
 }

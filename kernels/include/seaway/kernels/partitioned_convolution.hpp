@@ -154,6 +154,8 @@ class SeriesConvolution {
   [[nodiscard]] std::size_t block() const { return fft_length_ - length_ + 1; }
   /// The longest kernel length L [taps].
   [[nodiscard]] std::size_t length() const { return length_; }
+  /// The inputs some kernel reads, ascending (the series convolve() needs filled).
+  [[nodiscard]] const std::vector<std::size_t>& used_inputs() const { return used_inputs_; }
 
  private:
   std::size_t inputs_, outputs_, length_, fft_length_;
