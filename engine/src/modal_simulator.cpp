@@ -579,7 +579,7 @@ class ModalWorkspace final : public SimulatorWorkspace {
   std::vector<std::vector<double>> spare_series;
   // The loads' memory after the run (integrate()): the memory input series [input][step] (only the inputs the
   // load kernels read are filled), the Euler angles of the saved states (3 per step, nonlinear model) and the
-  // convolved memory loads [load][step]; about 35 series of T/dt doubles, kept from run to run.
+  // convolved memory loads [load][step]: 12 + 3 + 5 per cut series of T/dt doubles, kept from run to run.
   std::vector<std::vector<double>> load_inputs, load_memory;
   std::vector<double> load_angles;
 
