@@ -182,13 +182,30 @@ inline ClipPolygon prepare_polygon(const std::vector<Eigen::Vector2d>& polygon) 
   return out;
 }
 
+// The shoelace sums of a clipped section, before the divisions of its area and centroid: twice the area
+// 2A = Σ p_i × p_{i+1} and the first moments 6A·y_c = Σ (p_i × p_{i+1})(y_i + y_{i+1}), 6A·z_c likewise
+// (the moments are what a sum over stations needs: no centroid division per station).
+struct ClipMoments {
+  double twice = 0;  // 2A [m²]
+  double my = 0;     // 6 A y_c [m³]
+  double mz = 0;     // 6 A z_c [m³]
+};
+
+// Area and centroid from the sums (zero centroid for an empty or degenerate part).
+[[gnu::always_inline]] inline ClippedSection section_of(const ClipMoments& m) {
+  ClippedSection out;
+  out.area = 0.5 * m.twice;
+  if (out.area > 0) out.centroid = Eigen::Vector2d(m.my, m.mz) / (3.0 * m.twice);
+  return out;
+}
+
 // Area and centroid of the part where n·p ≤ level: the Sutherland–Hodgman clip of clip_section
 // (station_hydrostatics.hpp) with the shoelace sums of the kept original edges precomputed, so only the
 // crossing edges cost arithmetic. The walk starts at a kept vertex. Any polygon.
-inline ClippedSection clip_scan(const ClipPolygon& poly, const Eigen::Vector2d& normal, double level) {
+inline ClipMoments clip_scan_moments(const ClipPolygon& poly, const Eigen::Vector2d& normal, double level) {
   const std::size_t n = poly.size();
   const double ny = normal.x(), nz = normal.y();
-  ClippedSection out;
+  ClipMoments out;
   auto dist = [&](std::size_t k) { return ny * poly.y[k] + nz * poly.z[k] - level; };
   // Start at the keel vertex (kept unless the section is dry or beyond 90° of heel), else scan.
   std::size_t start = poly.keel;
@@ -234,9 +251,11 @@ inline ClippedSection clip_scan(const ClipPolygon& poly, const Eigen::Vector2d& 
     da = db;
     k = kb;
   }
-  out.area = 0.5 * twice;
-  if (out.area > 0) out.centroid = Eigen::Vector2d(my, mz) / (3.0 * twice);
-  return out;
+  return {twice, my, mz};
+}
+
+inline ClippedSection clip_scan(const ClipPolygon& poly, const Eigen::Vector2d& normal, double level) {
+  return section_of(clip_scan_moments(poly, normal, level));
 }
 
 // The crossing vertices of the last clip of one polygon, where the next search starts.
@@ -251,26 +270,21 @@ struct ClipHint {
 // prefix sums. The result does not depend on the hint (the run is unique); it equals clip_scan up to the
 // summation order of the kept edges (round-off). For a non-convex polygon the run found is checked against
 // every vertex, and clip_scan is used when there are several.
-inline ClippedSection clip_convex(const ClipPolygon& poly, const Eigen::Vector2d& normal, double level,
-                                  ClipHint& hint) {
+inline ClipMoments clip_convex_moments(const ClipPolygon& poly, const Eigen::Vector2d& normal, double level,
+                                       ClipHint& hint) {
   const std::size_t n = poly.size();
   const double ny = normal.x(), nz = normal.y();
   auto dist = [&](std::size_t k) { return ny * poly.y[k] + nz * poly.z[k] - level; };
   auto next = [n](std::size_t k) { return k + 1 == n ? std::size_t{0} : k + 1; };
   auto prev = [n](std::size_t k) { return k == 0 ? n - 1 : k - 1; };
-  ClippedSection out;
+  ClipMoments out;
   std::size_t exit = hint.exit < n ? hint.exit : 0;
   double d_exit = dist(exit), d_after = 0;  // d_after: the distance of the first dry vertex after exit
   if (d_exit <= 0) {                        // kept: forward through kept vertices to the last one
     std::size_t steps = 0;
     for (d_after = dist(next(exit)); d_after <= 0; d_after = dist(next(exit))) {
       exit = next(exit), d_exit = d_after;
-      if (++steps == n) {  // all kept: the whole section
-        const double twice = poly.sum_cross[n];
-        out.area = 0.5 * twice;
-        if (out.area > 0) out.centroid = Eigen::Vector2d(poly.sum_y[n], poly.sum_z[n]) / (3.0 * twice);
-        return out;
-      }
+      if (++steps == n) return {poly.sum_cross[n], poly.sum_y[n], poly.sum_z[n]};  // all kept: the whole section
     }
   } else {  // dry: backward through dry vertices to the last kept one
     std::size_t steps = 0;
@@ -323,7 +337,7 @@ inline ClippedSection clip_convex(const ClipPolygon& poly, const Eigen::Vector2d
         if (i == pocket.after) break;
       }
       if (changes != static_cast<std::size_t>(kept_after != (dist(pocket.before) <= 0))) {
-        return clip_scan(poly, normal, level);
+        return clip_scan_moments(poly, normal, level);
       }
     }
   } else if (!poly.convex) {
@@ -338,7 +352,7 @@ inline ClippedSection clip_convex(const ClipPolygon& poly, const Eigen::Vector2d
     } else {
       count(0, exit + 1, true), count(exit + 1, entry, false), count(entry, n, true);
     }
-    if (wrong != 0) return clip_scan(poly, normal, level);
+    if (wrong != 0) return clip_scan_moments(poly, normal, level);
   }
   hint.exit = exit, hint.entry = entry;
   // The kept edges entry → … → exit.
@@ -374,9 +388,12 @@ inline ClippedSection clip_convex(const ClipPolygon& poly, const Eigen::Vector2d
   } else {
     add(ly, lz, poly.y[entry], poly.z[entry]);
   }
-  out.area = 0.5 * twice;
-  if (out.area > 0) out.centroid = Eigen::Vector2d(my, mz) / (3.0 * twice);
-  return out;
+  return {twice, my, mz};
+}
+
+inline ClippedSection clip_convex(const ClipPolygon& poly, const Eigen::Vector2d& normal, double level,
+                                  ClipHint& hint) {
+  return section_of(clip_convex_moments(poly, normal, level, hint));
 }
 
 }  // namespace seaway::engine::modal_detail

@@ -265,8 +265,13 @@ class ModalDynamics final : public DynamicModel {
         memory_outputs_(memory_outputs),
         d_(s.stations().size()) {
     build_linear_matrix();
-    recorded_.assign(s.stations().size(), {0.0, 0.0, 0.0});
+    recorded_.assign(s.stations().size(), {});
     hints_.resize(s.stations().size());
+    rho_g_ = s.strip().rho() * s.strip().g();
+    for (const auto& sk : s.stations()) {
+      weight_ += sk.weight * (sk.mass * s.strip().g());
+      weight_x_ += sk.weight * (sk.mass * s.strip().g()) * sk.x;
+    }
   }
 
   [[nodiscard]] std::size_t state_size() const override {
@@ -296,13 +301,33 @@ class ModalDynamics final : public DynamicModel {
     body_.mass = m.mass;
     body_.centre = Eigen::Vector3d(m.lcg, 0.0, m.zg);
     body_.inertia = (m.mass * Eigen::Vector3d(m.kxx * m.kxx, m.kyy * m.kyy, m.kzz * m.kzz)).asDiagonal();
+    rigid_ = RigidBody(body_);
     added_mass_ = s_.mass() + s_.added_mass_infinite() - rigid_body_mass_matrix(body_, EulerAngles::Zero());
+    // The translational block m I + μ_pp of M_rb(q) + M_added does not depend on q: its inverse once, for the
+    // block solve of evaluate() (its lower triangle, as the Cholesky factorisation reads it).
+    const Eigen::Matrix3d translational = m.mass * Eigen::Matrix3d::Identity() + added_mass_.topLeftCorner<3, 3>();
+    translational_inverse_ = translational.llt().solve(Eigen::Matrix3d::Identity());
   }
   // Kinetic energy ½ q̇ᵀ (M_rb(q) + M_added) q̇ [J] of the state (the exact rigid-body part at any angle).
   [[nodiscard]] double kinetic_energy(std::span<const double> state) const {
     const Eigen::Map<const Eigen::Matrix<double, 6, 1>> vel(state.data() + 6);
-    return rigid_body_terms(body_, EulerAngles(state[3], state[4], state[5]), vel).kinetic_energy +
-           0.5 * vel.dot(added_mass_ * vel);
+    RigidBodyTerms terms;
+    rigid_.terms(EulerAngles(state[3], state[4], state[5]), vel, terms);
+    return terms.kinetic_energy + 0.5 * vel.dot(added_mass_ * vel);
+  }
+  // (M_rb(q) + M_added) x = q by blocks: the translational block A = m I + μ_pp is constant (A⁻¹ of
+  // set_dynamics), so only the 3×3 Schur complement S = D − C A⁻¹ Cᵀ of the angular block D is factorised
+  // per call (C the lower-left block; the lower triangles, as a Cholesky factorisation of the whole reads).
+  [[nodiscard]] Eigen::Matrix<double, 6, 1> solve_mass(const RigidMatrix6& rigid,
+                                                       const Eigen::Matrix<double, 6, 1>& q) const {
+    const Eigen::Matrix3d c = rigid.bottomLeftCorner<3, 3>() + added_mass_.bottomLeftCorner<3, 3>();
+    const Eigen::Matrix3d d = rigid.bottomRightCorner<3, 3>() + added_mass_.bottomRightCorner<3, 3>();
+    const Eigen::Matrix3d ca = c * translational_inverse_;
+    const Eigen::Matrix3d schur = d - ca * c.transpose();
+    Eigen::Matrix<double, 6, 1> x;
+    x.tail<3>() = schur.llt().solve(q.tail<3>() - ca * q.head<3>());
+    x.head<3>() = translational_inverse_ * (q.head<3>() - c.transpose() * x.tail<3>());
+    return x;
   }
   [[nodiscard]] std::size_t memory_inputs() const override { return kInputs + (sub_ ? sub_->inputs() : 0); }
   // The six generalised memory forces, then (when the loads are convolved in the same engine) the loads'.
@@ -337,7 +362,8 @@ class ModalDynamics final : public DynamicModel {
     const double b44 = s_.roll_damping_linear(), b2 = linear_ ? 0.0 : s_.roll_damping_quadratic();
     const double roll_moment = linear_part ? 0.0 : -(b44 * vel(3) + b2 * std::abs(vel(3)) * vel(3));
     Eigen::Matrix3d rot = Eigen::Matrix3d::Identity();
-    if (!linear_) rot = rotation_matrix(EulerAngles(eta(3), eta(4), eta(5)));
+    if (!linear_ && !linear_part)
+      rot = have_record_ ? recorded_rotation_ : rotation_matrix(EulerAngles(eta(3), eta(4), eta(5)));
     for (std::size_t k = 0; k < st.size(); ++k) {
       const auto& sk = st[k];
       auto& v = d_[k];
@@ -354,49 +380,88 @@ class ModalDynamics final : public DynamicModel {
         continue;
       }
       if (linear_part) continue;
-      const auto c = have_record_ ? recorded_[k] : hydrostatic(k, r, j, eta, rot);
+      const auto c = have_record_ ? station_terms(k, recorded_[k], rot) : hydrostatic(k, r, j, eta, rot);
       v[6] += c[0], v[7] += c[1], v[8] += c[2];
       if (fk_) modal_fk::add_to_density(have_record_ ? fk_recorded_[k] : fk_last_[k], sk.x, v);
     }
   }
 
-  // Buoyancy minus weight of station k per unit length on the instantaneous section clipped at the local
-  // incident surface ζ + y ∂ζ/∂y: vertical force, roll moment about x, pitch moment about the station.
-  std::array<double, 3> hydrostatic(std::size_t k, double r, std::size_t j, const Eigen::Matrix<double, 6, 1>& eta,
-                                    const Eigen::Matrix3d& rot) const {
-    const auto& sk = s_.stations()[k];
-    const double rho = s_.strip().rho(), g = s_.strip().g();
-    const double* samples = wave_samples(j);
+  // The clip of station k on the instantaneous section at the local incident surface ζ + y ∂ζ/∂y (wave
+  // samples of the stage, ramp r): the line n·p = level in section axes and the clipped part's shoelace sums.
+  struct StationClip {
+    Eigen::Vector2d normal;
+    double level = 0;
+    modal_detail::ClipMoments moments;
+  };
+  StationClip clip_station(std::size_t k, double r, const double* samples, const Eigen::Matrix<double, 6, 1>& eta,
+                           const Eigen::Matrix3d& rot) const {
+    const double x = s_.stations()[k].x;
     const double zeta = r * samples[k];
     const double slope = r * samples[surface_count() + k];
+    StationClip out;
+    out.normal = Eigen::Vector2d(rot(2, 1) - slope * rot(1, 1), rot(2, 2) - slope * rot(1, 2));
+    out.level = zeta + slope * (eta(1) + rot(1, 0) * x) - eta(2) - rot(2, 0) * x;
+    out.moments = modal_detail::clip_convex_moments(polygons_[k], out.normal, out.level, hints_[k]);
+    return out;
+  }
+
+  // Buoyancy minus weight of station k per unit length from its clip: vertical force, roll moment about x,
+  // pitch moment about the station.
+  [[nodiscard]] std::array<double, 3> station_terms(std::size_t k, const modal_detail::ClipMoments& moments,
+                                                    const Eigen::Matrix3d& rot) const {
+    const auto& sk = s_.stations()[k];
     const double x = sk.x;
-    const Eigen::Vector2d normal(rot(2, 1) - slope * rot(1, 1), rot(2, 2) - slope * rot(1, 2));
-    const double level = zeta + slope * (eta(1) + rot(1, 0) * x) - eta(2) - rot(2, 0) * x;
-    const auto cut = modal_detail::clip_convex(polygons_[k], normal, level, hints_[k]);
-    if (fk_) fk_last_[k] = modal_fk::station_load(*fk_, k, polygons_[k], x, r, j, eta, rot, normal, level);
-    const double buoyancy = rho * g * cut.area, weight = sk.mass * g;
+    const auto cut = modal_detail::section_of(moments);
+    const double buoyancy = rho_g_ * cut.area, weight = sk.mass * s_.strip().g();
     const Eigen::Vector3d centre = rot * Eigen::Vector3d(x, cut.centroid.x(), cut.centroid.y());
     const Eigen::Vector3d gravity = rot * Eigen::Vector3d(x, 0.0, s_.vessel().mass.zg);
     return {buoyancy - weight, centre.y() * buoyancy - gravity.y() * weight,
             -(centre.x() - x) * buoyancy + (gravity.x() - x) * weight};
   }
 
+  // Buoyancy minus weight of station k per unit length on the instantaneous section clipped at the local
+  // incident surface ζ + y ∂ζ/∂y: vertical force, roll moment about x, pitch moment about the station.
+  std::array<double, 3> hydrostatic(std::size_t k, double r, std::size_t j, const Eigen::Matrix<double, 6, 1>& eta,
+                                    const Eigen::Matrix3d& rot) const {
+    const auto c = clip_station(k, r, wave_samples(j), eta, rot);
+    if (fk_)
+      fk_last_[k] =
+          modal_fk::station_load(*fk_, k, polygons_[k], s_.stations()[k].x, r, j, eta, rot, c.normal, c.level);
+    return station_terms(k, c.moments, rot);
+  }
+
   // Σ_k of the station hydrostatics (buoyancy on the clipped sections minus weight): earth-axes force and
-  // moment about the body origin.
+  // moment about the body origin. The sum of hydrostatic() over the stations, Σ w (f, m_x, m_y − x f), is
+  // linear in the rotated centroids R (x, y_c, z_c) and levers R (x, 0, zg): with B = ρgA the station sums
+  // Σ w (B − W), Σ w x (B − W), Σ w B y_c and Σ w (B z_c − W zg) (W = m g) it is
+  //   F_z = Σ w (B − W),  M_x = R₁ · (Σ w x (B − W), Σ w B y_c, Σ w (B z_c − W zg)),  M_y = −R₀ · (same),
+  // R₀, R₁ the first two rows of R: one rotation per call instead of two per station, no centroid division.
   Eigen::Matrix<double, 6, 1> hydrostatic_sum(double r, std::size_t j, const Eigen::Matrix<double, 6, 1>& eta,
                                               const Eigen::Matrix3d& rot) const {
     Eigen::Matrix<double, 6, 1> force = Eigen::Matrix<double, 6, 1>::Zero();
     const auto& st = s_.stations();
+    const double* samples = wave_samples(j);
+    double twice = 0, twice_x = 0, my = 0, mz = 0;  // Σ w 2A, Σ w x 2A, Σ w 6A y_c, Σ w 6A z_c
     for (std::size_t k = 0; k < st.size(); ++k) {
-      const auto c = hydrostatic(k, r, j, eta, rot);
-      if (record_) recorded_[k] = c;
+      const auto c = clip_station(k, r, samples, eta, rot);
       const double w = st[k].weight;
-      force(2) += w * c[0], force(3) += w * c[1], force(4) += w * (c[2] - st[k].x * c[0]);
+      twice += w * c.moments.twice, twice_x += w * st[k].x * c.moments.twice;
+      my += w * c.moments.my, mz += w * c.moments.mz;
+      if (record_) recorded_[k] = c.moments;
       if (fk_) {
+        fk_last_[k] = modal_fk::station_load(*fk_, k, polygons_[k], st[k].x, r, j, eta, rot, c.normal, c.level);
         if (record_) fk_recorded_[k] = fk_last_[k];
         modal_fk::add_to_force(fk_last_[k], w, st[k].x, force);
       }
     }
+    if (record_) recorded_rotation_ = rot;
+    const double net = 0.5 * rho_g_ * twice - weight_;                          // Σ w (B − W)
+    const double net_x = 0.5 * rho_g_ * twice_x - weight_x_;                    // Σ w x (B − W)
+    const double moment_y = rho_g_ / 6.0 * my;                                  // Σ w B y_c
+    const double moment_z = rho_g_ / 6.0 * mz - s_.vessel().mass.zg * weight_;  // Σ w (B z_c − W zg)
+    force(2) += net;
+    force(3) += rot(1, 0) * net_x + rot(1, 1) * moment_y + rot(1, 2) * moment_z;
+    force(4) -= rot(0, 0) * net_x + rot(0, 1) * moment_y + rot(0, 2) * moment_z;
     return force;
   }
 
@@ -424,11 +489,11 @@ class ModalDynamics final : public DynamicModel {
     Eigen::Matrix<double, 6, 1> force = linear_matrix_ * x12;
     const double b2 = linear_ ? 0.0 : s_.roll_damping_quadratic();
     Eigen::Matrix<double, 6, 1> conservative = Eigen::Matrix<double, 6, 1>::Zero();
-    RigidBodyTerms terms;  // M_rb(q), c(q, q̇), R and W at once (large-angle dynamics)
+    RigidBodyTerms& terms = terms_;  // M_rb(q), c(q, q̇), R and W at once (large-angle dynamics)
     if (large_angle_) {
-      terms = rigid_body_terms(body_, EulerAngles(eta(3), eta(4), eta(5)), vel);
+      rigid_.terms(EulerAngles(eta(3), eta(4), eta(5)), vel, terms, false);
       // Viscous roll damping about the body x axis against the body roll rate p = φ̇ − sin θ ψ̇ (power −D p).
-      const double p = vel(3) - std::sin(eta(4)) * vel(5);
+      const double p = terms.body_rate(0);
       force.tail<3>() -= (s_.roll_damping_linear() * p + b2 * std::abs(p) * p) * terms.rotation.col(0);
     } else {
       force(3) -= s_.roll_damping_linear() * vel(3) + b2 * std::abs(vel(3)) * vel(3);
@@ -462,7 +527,7 @@ class ModalDynamics final : public DynamicModel {
       const Eigen::Matrix3d& w = terms.earth_rate;
       Eigen::Matrix<double, 6, 1> q;
       q << force.head<3>(), w.transpose() * force.tail<3>();
-      acc = (terms.mass + added_mass_).llt().solve(q - restraint - terms.coriolis);
+      acc = solve_mass(terms.mass, q - restraint - terms.coriolis);
       if (sub_) [[unlikely]]
         sub_->correct_acceleration(terms.mass + added_mass_, acc);
       if (track_work_) {
@@ -478,7 +543,8 @@ class ModalDynamics final : public DynamicModel {
   // The first evaluate() after record_ = true (the stepper's stage 1 at t_n with the state and memory of
   // t_n) keeps its acceleration and station hydrostatics for the outputs at t_n, which would repeat it.
   mutable bool record_ = false, have_record_ = false;
-  mutable std::vector<std::array<double, 3>> recorded_;
+  mutable std::vector<modal_detail::ClipMoments> recorded_;  // per station
+  mutable Eigen::Matrix3d recorded_rotation_ = Eigen::Matrix3d::Identity();
   mutable Eigen::Matrix<double, 6, 1> recorded_acc_ = Eigen::Matrix<double, 6, 1>::Zero();
 
   // The densities of the last evaluate() with the inertia and the −μ J η̈ terms of `acc` added.
@@ -521,6 +587,10 @@ class ModalDynamics final : public DynamicModel {
  private:
   bool large_angle_ = false, track_work_ = false;
   RigidBodyInertia body_;
+  RigidBody rigid_;
+  mutable RigidBodyTerms terms_;
+  Eigen::Matrix3d translational_inverse_ = Eigen::Matrix3d::Identity();  // (m I + μ_pp)⁻¹ [1/kg]
+  double rho_g_ = 0, weight_ = 0, weight_x_ = 0;  // ρ g [N/m³]; Σ w m g [N]; Σ w m g x [N·m]
   Eigen::Matrix<double, 6, 6> added_mass_ = Eigen::Matrix<double, 6, 6>::Zero();  // M + μ_total − M_rb(0)
   mutable double work_rate_ = 0;
   const ModalSections& s_;

@@ -92,31 +92,40 @@ Eigen::Vector3d generalised_moment(const EulerAngles& angles, const Eigen::Vecto
   return euler_rate_to_earth_rate(angles).transpose() * earth_moment;
 }
 
-RigidBodyTerms rigid_body_terms(const RigidBodyInertia& body, const EulerAngles& angles, const RigidVector6& rates) {
-  const double m = body.mass;
-  const Eigen::Vector3d& g = body.centre;
+RigidBody::RigidBody(const RigidBodyInertia& body)
+    : body_(body),
+      inertia_origin_(body.inertia + body.mass * (body.centre.squaredNorm() * Eigen::Matrix3d::Identity() -
+                                                  body.centre * body.centre.transpose())) {}
+
+void RigidBody::terms(const EulerAngles& angles, const RigidVector6& rates, RigidBodyTerms& out,
+                      bool kinetic_energy) const {
+  const double m = body_.mass;
+  const Eigen::Vector3d& g = body_.centre;
   const Trig trig(angles);
   const Eigen::Matrix3d rot = rotation_of(trig);
   const Eigen::Matrix3d t = body_rate_map_of(trig);
   const Eigen::Matrix3d w = rot * t;
   const Eigen::Vector3d r = rot * g;
-  const Eigen::Matrix3d inertia_origin =
-      body.inertia + m * (g.squaredNorm() * Eigen::Matrix3d::Identity() - g * g.transpose());
-  const Eigen::Matrix3d inertia_earth = rot * inertia_origin * rot.transpose();
-  const Eigen::Matrix3d sr = skew(r);
-  RigidBodyTerms out;
+  // M: the lower-left block is the transpose of the upper-right one (m Wᵀ[r×] = (−m [r×] W)ᵀ).
+  const Eigen::Matrix3d coupling = -m * skew(r) * w;
   out.mass.topLeftCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
-  out.mass.topRightCorner<3, 3>() = -m * sr * w;
-  out.mass.bottomLeftCorner<3, 3>() = m * w.transpose() * sr;
-  out.mass.bottomRightCorner<3, 3>() = t.transpose() * inertia_origin * t;
+  out.mass.topRightCorner<3, 3>() = coupling;
+  out.mass.bottomLeftCorner<3, 3>() = coupling.transpose();
+  out.mass.bottomRightCorner<3, 3>() = t.transpose() * inertia_origin_ * t;
   const Eigen::Vector3d euler = rates.tail<3>();
-  const Eigen::Vector3d omega = w * euler;
-  const Eigen::Vector3d drift = rot * body_rate_drift(trig, euler);
-  out.coriolis.head<3>() = m * (drift.cross(r) + omega.cross(omega.cross(r)));
-  out.coriolis.tail<3>() = w.transpose() * (inertia_earth * drift + omega.cross(inertia_earth * omega));
-  out.kinetic_energy = 0.5 * rates.dot(out.mass * rates);
+  const Eigen::Vector3d body_rate = t * euler;
+  const Eigen::Vector3d drift = body_rate_drift(trig, euler);  // a_b = Ṫ q̇_a (body axes)
+  out.coriolis.head<3>() = m * (rot * (drift.cross(g) + body_rate.cross(body_rate.cross(g))));
+  out.coriolis.tail<3>() = t.transpose() * (inertia_origin_ * drift + body_rate.cross(inertia_origin_ * body_rate));
+  out.kinetic_energy = kinetic_energy ? 0.5 * rates.dot(out.mass * rates) : 0.0;
   out.rotation = rot;
   out.earth_rate = w;
+  out.body_rate = body_rate;
+}
+
+RigidBodyTerms rigid_body_terms(const RigidBodyInertia& body, const EulerAngles& angles, const RigidVector6& rates) {
+  RigidBodyTerms out;
+  RigidBody(body).terms(angles, rates, out);
   return out;
 }
 

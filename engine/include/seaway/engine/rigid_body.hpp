@@ -64,17 +64,36 @@ struct RigidBodyInertia {
 
 /// The rigid-body terms of Lagrange's equations at (q, q̇); only the angles of q enter.
 struct RigidBodyTerms {
-  RigidMatrix6 mass = RigidMatrix6::Zero();                  ///< M(q) [kg, kg·m, kg·m²]
-  RigidVector6 coriolis = RigidVector6::Zero();              ///< c(q, q̇) [N, N·m]
-  double kinetic_energy = 0.0;                               ///< ½ q̇ᵀ M q̇ [J]
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();    ///< R (equal to rotation_matrix())
+  RigidMatrix6 mass = RigidMatrix6::Zero();                ///< M(q) [kg, kg·m, kg·m²], exactly symmetric
+  RigidVector6 coriolis = RigidVector6::Zero();            ///< c(q, q̇) [N, N·m]
+  double kinetic_energy = 0.0;                             ///< ½ q̇ᵀ M q̇ [J] (RigidBody::terms: only on request)
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< R (equal to rotation_matrix())
   Eigen::Matrix3d earth_rate = Eigen::Matrix3d::Identity();  ///< W = R T (equal to euler_rate_to_earth_rate())
+  Eigen::Vector3d body_rate = Eigen::Vector3d::Zero();       ///< ω_b = T (φ̇, θ̇, ψ̇) [rad/s]
 };
 
 /// M(q), c(q, q̇) and the kinetic energy for the angles (roll, pitch, yaw) [rad] and the rates
 /// q̇ = (ẋ, ẏ, ż, φ̇, θ̇, ψ̇) [m/s, rad/s].
 [[nodiscard]] RigidBodyTerms rigid_body_terms(const RigidBodyInertia& body, const EulerAngles& angles,
                                               const RigidVector6& rates);
+
+/// A body prepared for repeated evaluation of its terms (the per-stage model evaluation of the modal
+/// simulator): the inertia about the origin I_O is formed once. The Coriolis terms are evaluated in body
+/// axes, c = [m R(a_b × g + ω_b × (ω_b × g)); Tᵀ(I_O a_b + ω_b × I_O ω_b)] with a_b = Ṫ q̇_a (equal to the
+/// earth-axes form of the file comment since R is a rotation: R u × R v = R(u × v), ω_e = R ω_b, ω̇₀ = R a_b).
+class RigidBody {
+ public:
+  explicit RigidBody(const RigidBodyInertia& body = {});
+  /// The terms at the angles [rad] and rates q̇ [m/s, rad/s] into `out`; the kinetic energy only with
+  /// `kinetic_energy` (else left at 0).
+  void terms(const EulerAngles& angles, const RigidVector6& rates, RigidBodyTerms& out,
+             bool kinetic_energy = true) const;
+  [[nodiscard]] const RigidBodyInertia& inertia() const { return body_; }
+
+ private:
+  RigidBodyInertia body_;
+  Eigen::Matrix3d inertia_origin_ = Eigen::Matrix3d::Identity();  // I_O [kg·m²]
+};
 
 /// M(q) alone.
 [[nodiscard]] RigidMatrix6 rigid_body_mass_matrix(const RigidBodyInertia& body, const EulerAngles& angles);
