@@ -270,8 +270,8 @@ struct ClipHint {
 // prefix sums. The result does not depend on the hint (the run is unique); it equals clip_scan up to the
 // summation order of the kept edges (round-off). For a non-convex polygon the run found is checked against
 // every vertex, and clip_scan is used when there are several.
-inline ClipMoments clip_convex_moments(const ClipPolygon& poly, const Eigen::Vector2d& normal, double level,
-                                       ClipHint& hint) {
+[[gnu::always_inline]] inline ClipMoments clip_convex_moments(const ClipPolygon& poly, const Eigen::Vector2d& normal,
+                                                              double level, ClipHint& hint) {
   const std::size_t n = poly.size();
   const double ny = normal.x(), nz = normal.y();
   auto dist = [&](std::size_t k) { return ny * poly.y[k] + nz * poly.z[k] - level; };

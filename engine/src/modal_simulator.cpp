@@ -316,8 +316,9 @@ class ModalDynamics final : public DynamicModel {
     return terms.kinetic_energy + 0.5 * vel.dot(added_mass_ * vel);
   }
   // (M_rb(q) + M_added) x = q by blocks: the translational block A = m I + μ_pp is constant (A⁻¹ of
-  // set_dynamics), so only the 3×3 Schur complement S = D − C A⁻¹ Cᵀ of the angular block D is factorised
-  // per call (C the lower-left block; the lower triangles, as a Cholesky factorisation of the whole reads).
+  // set_dynamics), so only the 3×3 Schur complement S = D − C A⁻¹ Cᵀ of the angular block D is inverted per
+  // call (Eigen's closed-form 3×3 inverse; S is the angular inertia about the origin, well conditioned).
+  // C is the lower-left block, as a Cholesky factorisation of the whole would read it.
   [[nodiscard]] Eigen::Matrix<double, 6, 1> solve_mass(const RigidMatrix6& rigid,
                                                        const Eigen::Matrix<double, 6, 1>& q) const {
     const Eigen::Matrix3d c = rigid.bottomLeftCorner<3, 3>() + added_mass_.bottomLeftCorner<3, 3>();
@@ -325,7 +326,7 @@ class ModalDynamics final : public DynamicModel {
     const Eigen::Matrix3d ca = c * translational_inverse_;
     const Eigen::Matrix3d schur = d - ca * c.transpose();
     Eigen::Matrix<double, 6, 1> x;
-    x.tail<3>() = schur.llt().solve(q.tail<3>() - ca * q.head<3>());
+    x.tail<3>() = schur.inverse() * (q.tail<3>() - ca * q.head<3>());
     x.head<3>() = translational_inverse_ * (q.head<3>() - c.transpose() * x.tail<3>());
     return x;
   }
@@ -393,8 +394,9 @@ class ModalDynamics final : public DynamicModel {
     double level = 0;
     modal_detail::ClipMoments moments;
   };
-  StationClip clip_station(std::size_t k, double r, const double* samples, const Eigen::Matrix<double, 6, 1>& eta,
-                           const Eigen::Matrix3d& rot) const {
+  [[gnu::always_inline]] StationClip clip_station(std::size_t k, double r, const double* samples,
+                                                  const Eigen::Matrix<double, 6, 1>& eta,
+                                                  const Eigen::Matrix3d& rot) const {
     const double x = s_.stations()[k].x;
     const double zeta = r * samples[k];
     const double slope = r * samples[surface_count() + k];
