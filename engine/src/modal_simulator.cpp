@@ -630,9 +630,24 @@ class ModalDynamics final : public DynamicModel {
     if (slot.j != j) {
       const std::size_t n = surface_count();
       slot.values.resize(2 * n + 6);
-      for (std::size_t k = 0; k < n; ++k) slot.values[k] = modal_detail::sample(zeta_[k], j, midpoints_);
-      for (std::size_t k = 0; k < n; ++k) slot.values[n + k] = modal_detail::sample(slope_[k], j, midpoints_);
-      for (std::size_t i = 0; i < 6; ++i) slot.values[2 * n + i] = modal_detail::sample(global_[i], j, midpoints_);
+      // The 2n + 6 series are read at one index per step: too many streams for the hardware prefetcher, so
+      // each is fetched two cache lines (16 samples) ahead.
+      const std::size_t ahead = (midpoints_ ? j / 2 : j) + 16;
+      auto fetch = [ahead](const std::vector<double>& x) {
+        if (ahead < x.size()) __builtin_prefetch(x.data() + ahead);
+      };
+      for (std::size_t k = 0; k < n; ++k) {
+        fetch(zeta_[k]);
+        slot.values[k] = modal_detail::sample(zeta_[k], j, midpoints_);
+      }
+      for (std::size_t k = 0; k < n; ++k) {
+        fetch(slope_[k]);
+        slot.values[n + k] = modal_detail::sample(slope_[k], j, midpoints_);
+      }
+      for (std::size_t i = 0; i < 6; ++i) {
+        fetch(global_[i]);
+        slot.values[2 * n + i] = modal_detail::sample(global_[i], j, midpoints_);
+      }
       slot.j = j;
     }
     return slot.values.data();

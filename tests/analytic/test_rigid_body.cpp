@@ -196,6 +196,43 @@ TEST(RigidBodyDynamics, MassMatrixAndCoriolisMatchNumericalLagrangian) {
   }
 }
 
+// RigidBody::terms evaluates c in body axes (rigid_body.hpp); against the earth-axes form of the header,
+// c = [m(ω̇₀ × r + ω_e × (ω_e × r)); Wᵀ(I_Oe ω̇₀ + ω_e × I_Oe ω_e)], written here with R, T and W from the public
+// functions, Ṫ q̇_a by a fourth-order central difference along q̇_a and I_O from its definition (Goldstein §5.3,
+// the parallel-axis theorem). The mass matrix is exactly symmetric; the kinetic energy only on request.
+TEST(RigidBodyDynamics, PreparedBodyEqualsTheEarthAxesForm) {
+  const RigidBodyInertia b = asymmetric_body();
+  const RigidBody body(b);
+  for (const auto& [a, qd] : {std::pair{EulerAngles(0.9, -0.6, 2.5), RigidVector6(0.2, -0.5, 0.3, 0.7, -0.4, 1.1)},
+                              std::pair{EulerAngles(-1.4, 1.1, -3.0), RigidVector6(-0.3, 0.1, 0.4, -0.9, 0.6, 0.5)}}) {
+    const Eigen::Vector3d ad = qd.tail<3>();
+    const Eigen::Matrix3d r = rotation_matrix(a), t = euler_rate_to_body_rate(a), w = r * t;
+    const double h = 1e-3;
+    const Eigen::Matrix3d tdot = (8.0 * (euler_rate_to_body_rate(a + h * ad) - euler_rate_to_body_rate(a - h * ad)) -
+                                  (euler_rate_to_body_rate(a + 2 * h * ad) - euler_rate_to_body_rate(a - 2 * h * ad))) /
+                                 (12.0 * h);
+    const Eigen::Vector3d g = b.centre, rg = r * g, omega = w * ad, omega_dot0 = r * (tdot * ad);
+    const Eigen::Matrix3d io = b.inertia + b.mass * (g.dot(g) * Eigen::Matrix3d::Identity() - g * g.transpose());
+    const Eigen::Matrix3d ioe = r * io * r.transpose();
+    RigidVector6 c;
+    c.head<3>() = b.mass * (omega_dot0.cross(rg) + omega.cross(omega.cross(rg)));
+    c.tail<3>() = w.transpose() * (ioe * omega_dot0 + omega.cross(ioe * omega));
+    RigidBodyTerms terms;
+    body.terms(a, qd, terms, false);
+    EXPECT_LT((terms.coriolis - c).norm(), 1e-9 * c.norm());  // the difference's O(h⁴) error
+    EXPECT_GT(c.norm(), 0.1);
+    EXPECT_EQ(terms.mass, terms.mass.transpose());  // bitwise
+    EXPECT_LT((terms.rotation - r).norm(), 1e-15);
+    EXPECT_LT((terms.earth_rate - w).norm(), 1e-15);
+    EXPECT_LT((terms.body_rate - t * ad).norm(), 1e-15 * ad.norm());
+    EXPECT_EQ(terms.kinetic_energy, 0.0);  // not requested
+    body.terms(a, qd, terms);
+    EXPECT_NEAR(terms.kinetic_energy, 0.5 * qd.dot(terms.mass * qd), 1e-14 * terms.kinetic_energy);
+    EXPECT_NEAR(terms.kinetic_energy, brute_kinetic_energy(b, RigidVector6(0, 0, 0, a[0], a[1], a[2]), qd),
+                1e-8 * terms.kinetic_energy);
+  }
+}
+
 TEST(RigidBodyDynamics, SmallAngleLimitIsStripTheoryMassMatrix) {
   const Vessel vessel = test::merchant_vessel(11);
   const StripModel strip(vessel, StripOptions{});
