@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <numbers>
 #include <string>
 #include <thread>
 #include <utility>
@@ -14,6 +15,7 @@
 
 #include "seaway/engine/simulator.hpp"
 #include "seaway/engine/vessel_file.hpp"
+#include "seaway/spectra/parametric_spectra.hpp"
 
 namespace seaway::test {
 
@@ -62,6 +64,19 @@ inline std::pair<engine::SimulationResult, engine::SimulationResult> run_on_two_
   });
   ta.join(), tb.join();
   return {std::move(a), std::move(b)};
+}
+
+// A long-crested JONSWAP sea (γ 3.3, exact normalisation) drawn with `rng`, heading [deg], repeat period [s].
+inline engine::SeaCase jonswap_sea(double hs, double tp, double heading_deg, double repeat_period,
+                                   const kernels::RealizationRng& rng) {
+  const spectra::Jonswap spectrum(hs, tp, 3.3, spectra::JonswapNormalisation::exact);
+  spectra::DiscretisationSettings discretisation;
+  discretisation.repeat_period = repeat_period;
+  engine::SeaCase sea;
+  sea.realization = spectra::draw_realization(spectrum, spectra::LongCrested(), discretisation, rng);
+  sea.heading = heading_deg * std::numbers::pi / 180.0;
+  sea.repeat_period = repeat_period;
+  return sea;
 }
 
 }  // namespace seaway::test

@@ -81,14 +81,7 @@ TEST(ModalIrregular, HeunAndRungeKutta4AgreeInASteepObliqueSea) {
   heun_options.integrator = engine::StepperKind::heun;
   rk4_options.integrator = engine::StepperKind::runge_kutta4;
   const engine::ModalSimulator heun(vessel, 5.0, heun_options), rk4(vessel, 5.0, rk4_options);
-  const spectra::Jonswap spectrum(5.0, 11.0, 3.3, spectra::JonswapNormalisation::exact);
-  spectra::DiscretisationSettings discretisation;
-  discretisation.repeat_period = 1200.0;
-  engine::SeaCase sea;
-  sea.realization =
-      spectra::draw_realization(spectrum, spectra::LongCrested(), discretisation, kernels::RealizationRng(3, 0, 0));
-  sea.heading = 150.0 * std::numbers::pi / 180.0;
-  sea.repeat_period = discretisation.repeat_period;
+  const engine::SeaCase sea = test::jonswap_sea(5.0, 11.0, 150.0, 1200.0, kernels::RealizationRng(3, 0, 0));
   engine::RunSettings settings;
   settings.dt = 0.05;
   settings.duration = 900.0;

@@ -25,15 +25,7 @@ using namespace seaway;
 // An irregular oblique sea (JONSWAP Hs 5 m, Tp 10 s, repeat period 600 s, heading 135°: bow
 // quartering, so every load of every cut is excited).
 engine::SeaCase oblique_sea() {
-  const spectra::Jonswap spectrum(5.0, 10.0, 3.3, spectra::JonswapNormalisation::exact);
-  spectra::DiscretisationSettings discretisation;
-  discretisation.repeat_period = 600.0;
-  engine::SeaCase sea;
-  sea.realization =
-      spectra::draw_realization(spectrum, spectra::LongCrested(), discretisation, kernels::RealizationRng(5, 0, 3));
-  sea.heading = 0.75 * std::numbers::pi;
-  sea.repeat_period = discretisation.repeat_period;
-  return sea;
+  return test::jonswap_sea(5.0, 10.0, 135.0, 600.0, kernels::RealizationRng(5, 0, 3));
 }
 
 engine::RunSettings run_settings(bool linear) {
