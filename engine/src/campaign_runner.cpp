@@ -263,11 +263,18 @@ double estimate_run_time(const CampaignSpec& spec, const CampaignPlan& plan, int
   HydroCache cache(db::read_hydro_cache(db_path), db_path, log);
   const CampaignModels models(spec, plan, db_path.empty() ? nullptr : &cache);
   auto workspace = models.simulators.front()->make_workspace();
-  const auto start = std::chrono::steady_clock::now();
-  (void)models.simulate({0, 0}, *workspace, models.speed_index(plan.conditions.front().speed), false, "");
-  const double one = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double n = double(plan.conditions.size()) * double(spec.realizations);
-  return one * n / std::max(1, threads);
+  const std::size_t speed = models.speed_index(plan.conditions.front().speed);
+  // The first realization of a condition also builds its transfer-function table and (here, once) the
+  // workspace's buffers; the others reuse them: time one of each.
+  auto timed = [&](std::int64_t realization) {
+    const auto start = std::chrono::steady_clock::now();
+    (void)models.simulate({0, realization}, *workspace, speed, false, "");
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  const double first = timed(0);
+  const double later = spec.realizations > 1 ? timed(1) : first;
+  const double per_condition = first + double(spec.realizations - 1) * later;
+  return per_condition * double(plan.conditions.size()) / std::max(1, threads);
 }
 
 RunSummary run_campaign(const CampaignSpec& spec, const CampaignPlan& plan, const RunOptions& options,
