@@ -138,6 +138,14 @@ KernelData assemble_kernels(const ModalSections& s, const std::vector<StationKer
   return out;
 }
 
+// The five loads l = (vsf, hsf, tm, vbm, hbm) of one cut, the force and moment vectors (F_z, F_y, M_x, M_y, M_z)
+// in earth axes with the axial force F_x = `axial` (not reported), turned into body axes in place:
+// F_b = Rᵀ F, M_b = Rᵀ M (`rt` = Rᵀ; the nonlinear model's loads, docs/time_domain.md "Sectional loads").
+void loads_to_body_axes(const Eigen::Matrix3d& rt, double axial, double* l) {
+  const Eigen::Vector3d f = rt * Eigen::Vector3d(axial, l[1], l[0]), m = rt * Eigen::Vector3d(l[2], l[3], l[4]);
+  l[0] = f.z(), l[1] = f.y(), l[2] = m.x(), l[3] = m.y(), l[4] = m.z();
+}
+
 }  // namespace
 
 // The transfer-function table of a long-crested sea (see run()): node m at ω = lo + m·step, every wave
@@ -1228,9 +1236,7 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
         for (std::size_t c = 0; c < sections_.cuts().size(); ++c) {
           double axial = 0;
           for (std::size_t k = 0; k < d.size(); ++k) axial += sections_.cut_integral()[c][k] * (d[k][0] - d[k][12]);
-          double* l = &loads[5 * c];
-          const Eigen::Vector3d f = rt * Eigen::Vector3d(axial, l[1], l[0]), m = rt * Eigen::Vector3d(l[2], l[3], l[4]);
-          l[0] = f.z(), l[1] = f.y(), l[2] = m.x(), l[3] = m.y(), l[4] = m.z();
+          loads_to_body_axes(rt, axial, &loads[5 * c]);
         }
       }
       // The still-water part (calm water at rest) is subtracted: it is reported by still_water_loads().
@@ -1287,23 +1293,16 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
     kd->load_series->convolve(ws.load_inputs, ws.load_memory);
     const auto& ym = ws.load_memory;
     const std::size_t run = ym.empty() ? 0 : ym.front().size();
+    std::vector<double> memory_loads(nl);
     for (std::size_t k = 0; k < run; ++k) {
-      Eigen::Matrix3d rt = Eigen::Matrix3d::Identity();
+      for (std::size_t i = 0; i < nl; ++i) memory_loads[i] = ym[i][k];
       if (!settings.linear) {
         const double* a = &ws.load_angles[3 * k];
-        rt = rotation_matrix(EulerAngles(a[0], a[1], a[2])).transpose();
+        const Eigen::Matrix3d rt = rotation_matrix(EulerAngles(a[0], a[1], a[2])).transpose();
+        for (std::size_t c = 0; c < sections_.cuts().size(); ++c) loads_to_body_axes(rt, 0.0, &memory_loads[5 * c]);
       }
       for (std::size_t o = 0; o < specs.size(); ++o) {
-        if (specs[o].load < 0) continue;
-        const auto i = std::size_t(specs[o].load), c = i / 5, q = i % 5;
-        if (settings.linear) {
-          result.series[o][k] += ym[i][k];
-          continue;
-        }
-        const auto at = [&](std::size_t p) { return ym[5 * c + p][k]; };
-        const Eigen::Vector3d v = q < 2 ? Eigen::Vector3d(0.0, at(1), at(0)) : Eigen::Vector3d(at(2), at(3), at(4));
-        const Eigen::Vector3d body = rt * v;
-        result.series[o][k] += q == 0 ? body.z() : q == 1 ? body.y() : body(Eigen::Index(q - 2));
+        if (specs[o].load >= 0) result.series[o][k] += memory_loads[std::size_t(specs[o].load)];
       }
     }
     after_run_seconds = seconds_since(c2);

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "../support/uniform_draw.hpp"
 #include "seaway/kernels/partitioned_convolution.hpp"
 #include "seaway/kernels/rng.hpp"
 
@@ -14,14 +15,9 @@ namespace seaway::kernels {
 namespace {
 
 // Uniform numbers on (−1, 1) from Philox; `stream_id` separates kernels from inputs.
-class Draw {
+class Draw : public test::UniformDraw {
  public:
-  explicit Draw(std::uint32_t stream_id) : rng_(20261213, stream_id, 0) {}
-  double operator()() { return 2.0 * rng_.uniform(Stream::phase, counter_++) - 1.0; }
-
- private:
-  RealizationRng rng_;
-  std::uint32_t counter_ = 0;
+  explicit Draw(std::uint32_t stream_id) : UniformDraw(20261213, stream_id) {}
 };
 
 std::vector<double> random_vector(std::size_t n, Draw& draw) {
