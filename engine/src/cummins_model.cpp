@@ -154,8 +154,7 @@ double CumminsModel::excitation(std::size_t active, double t) const {
   const auto j = static_cast<std::size_t>(std::llround(t / excitation_.half_step));
   const auto& series = excitation_.force[active];
   const double f = j < series.size() ? series[j] : 0.0;
-  if (t >= ramp_) return f;
-  return f * 0.5 * (1.0 - std::cos(std::numbers::pi * t / ramp_));
+  return f * ramp_factor(t, ramp_);
 }
 
 void CumminsModel::derivative(double t, std::span<const double> state, std::span<const double> memory,

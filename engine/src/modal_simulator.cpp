@@ -246,11 +246,6 @@ std::vector<Complex> wave_transfer(const ModalSections& s, const std::vector<std
   return out;
 }
 
-double ramp_factor(double t, double ramp) {
-  if (t >= ramp || ramp <= 0.0) return 1.0;
-  return 0.5 * (1.0 - std::cos(std::numbers::pi * t / ramp));
-}
-
 // The equations of motion as a DynamicModel: state (η, η̇), memory input (η̇, η), memory output the six
 // generalised memory forces.
 class ModalDynamics final : public DynamicModel {

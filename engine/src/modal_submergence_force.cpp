@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "seaway/engine/integrator.hpp"
 #include "seaway/engine/rigid_body.hpp"
 
 namespace seaway::engine::modal_detail {
@@ -24,16 +25,6 @@ double rate_on_grid(const std::vector<double>& x, std::size_t i, double h) {
   if (i >= 2 && i + 2 < m) return (x[i - 2] - 8.0 * x[i - 1] + 8.0 * x[i + 1] - x[i + 2]) / (12.0 * h);
   if (i >= 1 && i + 1 < m) return (x[i + 1] - x[i - 1]) / (2.0 * h);
   return i == 0 ? (x[1] - x[0]) / h : (x[m - 1] - x[m - 2]) / h;
-}
-
-double ramp_value(double t, double ramp) {
-  if (t >= ramp || ramp <= 0.0) return 1.0;
-  return 0.5 * (1.0 - std::cos(std::numbers::pi * t / ramp));
-}
-
-double ramp_rate(double t, double ramp) {
-  if (t >= ramp || ramp <= 0.0 || t <= 0.0) return 0.0;
-  return 0.5 * std::numbers::pi / ramp * std::sin(std::numbers::pi * t / ramp);
 }
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& w) {
@@ -131,7 +122,7 @@ void SubmergenceForce::stage(std::span<const double> state, std::span<const doub
   const auto& st = s_.stations();
   const double t = extra[0], u = speed_;
   const auto j = static_cast<std::size_t>(std::llround(std::max(t, 0.0) / half_step_));
-  const double r = ramp_value(t, ramp_), rdot = ramp_rate(t, ramp_);
+  const double r = ramp_factor(t, ramp_), rdot = ramp_rate(t, ramp_);
   const Eigen::Map<const Eigen::Matrix<double, 6, 1>> eta(state.data()), vel(state.data() + 6);
   const EulerAngles angles(eta(3), eta(4), eta(5));
   const Eigen::Matrix3d rot = rotation_matrix(angles);

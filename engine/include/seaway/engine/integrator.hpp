@@ -12,8 +12,10 @@
 /// stage value, 2 u_s − u_n: an O(h²) interpolation, the order of the engine's trapezoidal quadrature.
 /// So a model without memory is integrated to 4th order, a model with memory to 2nd order.
 
+#include <cmath>
 #include <cstddef>
 #include <memory>
+#include <numbers>
 #include <span>
 #include <variant>
 #include <vector>
@@ -21,6 +23,18 @@
 #include "seaway/kernels/partitioned_convolution.hpp"
 
 namespace seaway::engine {
+
+/// The smooth ramp-in of the sea (DESIGN §8) shared by the time-domain models: r(t) = ½ (1 − cos(π t/T)) for
+/// t < T, 1 after (and for T ≤ 0); `ramp` = T [s].
+[[nodiscard]] inline double ramp_factor(double t, double ramp) {
+  if (t >= ramp || ramp <= 0.0) return 1.0;
+  return 0.5 * (1.0 - std::cos(std::numbers::pi * t / ramp));
+}
+/// dr/dt [1/s] of ramp_factor (0 outside 0 < t < T).
+[[nodiscard]] inline double ramp_rate(double t, double ramp) {
+  if (t >= ramp || ramp <= 0.0 || t <= 0.0) return 0.0;
+  return 0.5 * std::numbers::pi / ramp * std::sin(std::numbers::pi * t / ramp);
+}
 
 /// A system of first-order ODEs, possibly with a causal convolution memory y = Δt Σ K u (DESIGN §7).
 class DynamicModel {
