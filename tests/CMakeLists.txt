@@ -8,7 +8,7 @@ function(seaway_add_test name)
   target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARG_LIBS} seaway_warnings)
   target_compile_definitions(${name} PRIVATE
     SEAWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    SEAWAY_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    SEAWAY_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     SEAWAY_EXE="$<TARGET_FILE:seaway>")
   add_dependencies(${name} seaway)
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "seaway/db/campaign_store.hpp"
-#include "seaway/engine/campaign.hpp"
+#include "seaway/engine/campaign/campaign.hpp"
 
 namespace seaway::cli {
 

@@ -6,9 +6,9 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "seaway/engine/campaign.hpp"
-#include "seaway/engine/campaign_runner.hpp"
-#include "seaway/engine/vessel_file.hpp"
+#include "seaway/engine/campaign/campaign.hpp"
+#include "seaway/engine/campaign/campaign_runner.hpp"
+#include "seaway/engine/vessel/vessel_file.hpp"
 
 namespace seaway::cli {
 

@@ -6,10 +6,10 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "seaway/engine/modal_model.hpp"
-#include "seaway/engine/sectional_loads.hpp"
-#include "seaway/engine/strip_theory.hpp"
-#include "seaway/engine/vessel_file.hpp"
+#include "seaway/engine/modal/modal_model.hpp"
+#include "seaway/engine/strip/sectional_loads.hpp"
+#include "seaway/engine/strip/strip_theory.hpp"
+#include "seaway/engine/vessel/vessel_file.hpp"
 #include "seaway/kernels/parse.hpp"
 
 namespace seaway::cli {
@@ -70,9 +70,9 @@ void write_coefficients(const engine::StripModel& model, const std::vector<doubl
 
 void write_loads(const engine::StripModel& model, const engine::Vessel& vessel, const std::vector<double>& omega,
                  double beta, double speed, Context& ctx) {
-  const auto& cuts = vessel.spec.cuts;
+  const auto& cuts = vessel.cuts;
   if (cuts.empty()) {
-    throw InputError(InputLocation{vessel.spec.file, 0, 0}, "loads.cuts", "", "missing for --quantity loads",
+    throw InputError(InputLocation{vessel.source, 0, 0}, "loads.cuts", "", "missing for --quantity loads",
                      "[x1, x2, ...] m in the [loads] table");
   }
   const auto weights = engine::weight_distribution(model.x(), vessel);
@@ -124,9 +124,9 @@ void run_modal(const engine::Vessel& vessel, const std::vector<double>& omega, c
     return;
   }
   if (args.quantity == "loads") {
-    const auto& cuts = vessel.spec.cuts;
+    const auto& cuts = vessel.cuts;
     if (cuts.empty()) {
-      throw InputError(InputLocation{vessel.spec.file, 0, 0}, "loads.cuts", "", "missing for --quantity loads",
+      throw InputError(InputLocation{vessel.source, 0, 0}, "loads.cuts", "", "missing for --quantity loads",
                        "[x1, x2, ...] m in the [loads] table");
     }
     text = "omega,omega_e";
@@ -176,7 +176,7 @@ void run_hydro(const HydroArgs& args, Context& ctx) {
     throw InputError({}, "--heading", shortest(args.heading), "out of range", "-360 <= heading <= 360 deg");
   }
   const auto vessel = engine::build_vessel(engine::read_vessel_file(args.vessel));
-  const double speed = args.speed.empty() ? vessel.spec.speed.value_or(0.0)
+  const double speed = args.speed.empty() ? vessel.speed.value_or(0.0)
                                           : kernels::parse_number(args.speed, "--speed", "a speed in m/s");
   const auto range = kernels::parse_range(args.omega, "--omega", 0.0);
   if (range.min <= 0.0) throw InputError({}, "--omega", args.omega, "MIN must be positive", "MIN > 0 rad/s");

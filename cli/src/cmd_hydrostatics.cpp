@@ -6,8 +6,8 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "seaway/engine/hydrostatics.hpp"
-#include "seaway/engine/vessel_file.hpp"
+#include "seaway/engine/vessel/hydrostatics.hpp"
+#include "seaway/engine/vessel/vessel_file.hpp"
 #include "seaway/kernels/parse.hpp"
 
 namespace seaway::cli {
@@ -51,7 +51,7 @@ void run_hydrostatics(const HydrostaticsArgs& args, Context& ctx) {
   check_format(args.format, {"json"});
   const auto h = engine::compute_hydrostatics(vessel.hull, vessel.mass.kg);
   write_json_object(ctx.out, {{"volume", h.volume},
-                              {"displacement", vessel.spec.rho * h.volume},
+                              {"displacement", vessel.rho * h.volume},
                               {"lcb", h.lcb},
                               {"kb", h.kb},
                               {"vcb", h.vcb},

@@ -6,9 +6,9 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "seaway/engine/frank_close_fit.hpp"
-#include "seaway/engine/memory_kernel_set.hpp"
-#include "seaway/engine/wamit_reader.hpp"
+#include "seaway/engine/hydro2d/frank_close_fit.hpp"
+#include "seaway/engine/database/memory_kernel_set.hpp"
+#include "seaway/engine/database/wamit_reader.hpp"
 #include "seaway/kernels/parse.hpp"
 #include "section_input.hpp"
 

@@ -4,7 +4,7 @@
 #include "campaign_report.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "seaway/engine/campaign_results.hpp"
+#include "seaway/engine/campaign/campaign_results.hpp"
 
 namespace seaway::cli {
 

@@ -9,8 +9,8 @@
 #include "campaign_report.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "seaway/engine/campaign.hpp"
-#include "seaway/engine/campaign_runner.hpp"
+#include "seaway/engine/campaign/campaign.hpp"
+#include "seaway/engine/campaign/campaign_runner.hpp"
 #include "seaway/kernels/parse.hpp"
 #include "seaway/version.hpp"
 

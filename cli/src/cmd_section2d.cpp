@@ -6,8 +6,8 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "seaway/engine/frank_close_fit.hpp"
-#include "seaway/engine/offsets_table.hpp"
+#include "seaway/engine/hydro2d/frank_close_fit.hpp"
+#include "seaway/engine/vessel/offsets_table.hpp"
 #include "seaway/kernels/parse.hpp"
 #include "section_input.hpp"
 

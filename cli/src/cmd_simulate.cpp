@@ -9,12 +9,12 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "seaway/engine/cummins_body_file.hpp"
-#include "seaway/engine/cummins_model.hpp"
-#include "seaway/engine/cummins_simulator.hpp"
-#include "seaway/engine/modal_model.hpp"
-#include "seaway/engine/vessel_file.hpp"
-#include "seaway/engine/wamit_reader.hpp"
+#include "seaway/engine/cummins/cummins_body_file.hpp"
+#include "seaway/engine/cummins/cummins_model.hpp"
+#include "seaway/engine/cummins/cummins_simulator.hpp"
+#include "seaway/engine/modal/modal_model.hpp"
+#include "seaway/engine/vessel/vessel_file.hpp"
+#include "seaway/engine/database/wamit_reader.hpp"
 #include "seaway/kernels/parse.hpp"
 #include "seaway/spectra/spreading.hpp"
 

@@ -1,7 +1,7 @@
 #include "section_input.hpp"
 
-#include "seaway/engine/lewis_section.hpp"
-#include "seaway/engine/offsets_table.hpp"
+#include "seaway/engine/geometry/lewis_section.hpp"
+#include "seaway/engine/vessel/offsets_table.hpp"
 #include "seaway/kernels/error.hpp"
 #include "seaway/kernels/parse.hpp"
 

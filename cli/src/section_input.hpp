@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "seaway/engine/section_contour.hpp"
+#include "seaway/engine/geometry/section_contour.hpp"
 
 namespace seaway::cli {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Test support of the campaign tests: a campaign file on the WAMIT sphere (global Cummins model, heave;
-// /work/shared/reference/wamit_sphere, hydrostatics from its README) written to a temporary directory, and a
+// tests/data/reference/wamit_sphere, hydrostatics from its README) written to a temporary directory, and a
 // dump of a campaign database's result rows for SQL comparison (every column but wall_time_s, host,
 // created_utc and replay_command, which names the database path).
 
@@ -37,7 +37,7 @@ struct SphereCampaign {
       "[[operability.criteria]]\noutput = \"heave_acceleration\"\nlimit = 0.5\n";
 
   [[nodiscard]] std::string text() const {
-    return "name = \"sphere-test\"\n[vessel]\nwamit = \"" + std::string(SEAWAY_SHARED_DIR) +
+    return "name = \"sphere-test\"\n[vessel]\nwamit = \"" + std::string(SEAWAY_DATA_DIR) +
            "/reference/wamit_sphere/sphere\"\nmass_file = \"" + sphere_body_file() + "\"\n[seas]\n" + seas +
            "[headings]\nvalues = [0]\n[simulation]\nduration = " + std::to_string(duration) +
            "\ndt = 0.05\nramp = 20\ntransient = 30\nrealizations = " + std::to_string(realizations) +

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "seaway/engine/modal_model.hpp"
-#include "seaway/engine/vessel_file.hpp"
+#include "seaway/engine/modal/modal_model.hpp"
+#include "seaway/engine/vessel/vessel_file.hpp"
 #include "seaway/spectra/spectral_moments.hpp"
 #include "seaway/spectra/spectrum_factory.hpp"
 #include "test_campaign_fixture.hpp"
@@ -72,7 +72,7 @@ double long_term_value(const std::string& db, const std::string& response, const
 }
 
 TEST(CampaignModal, LongTermMidshipVbmAtOneInHundredMillionMatchesSpectralRayleighIntegration) {
-  const auto text = merchant_campaign("scatter = \"" + std::string(SEAWAY_SHARED_DIR) +
+  const auto text = merchant_campaign("scatter = \"" + std::string(SEAWAY_DATA_DIR) +
                                           "/reference/iacs_rec34_north_atlantic.csv\"\nprobability_cover = 0.3\n",
                                       "[180]", 630, 4, "[\"vbm_x0\"]",
                                       "[long_term]\nbootstrap = 100\npeak_model = \"rayleigh\"\n"

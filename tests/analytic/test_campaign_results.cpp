@@ -8,9 +8,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "seaway/engine/cummins_body_file.hpp"
-#include "seaway/engine/cummins_simulator.hpp"
-#include "seaway/engine/wamit_reader.hpp"
+#include "seaway/engine/cummins/cummins_body_file.hpp"
+#include "seaway/engine/cummins/cummins_simulator.hpp"
+#include "seaway/engine/database/wamit_reader.hpp"
 #include "seaway/spectra/spectral_moments.hpp"
 #include "seaway/spectra/spectrum_factory.hpp"
 #include "test_campaign_fixture.hpp"
@@ -21,7 +21,7 @@ using seaway::test::run_cli;
 using seaway::test::temp_db;
 
 std::string iacs_seas(double cover) {
-  return "scatter = \"" + std::string(SEAWAY_SHARED_DIR) + "/reference/iacs_rec34_north_atlantic.csv\"\n" +
+  return "scatter = \"" + std::string(SEAWAY_DATA_DIR) + "/reference/iacs_rec34_north_atlantic.csv\"\n" +
          "probability_cover = " + std::to_string(cover) + "\n";
 }
 
@@ -61,7 +61,7 @@ TEST(CampaignResults, LongTermHeaveAtOneInHundredMillionMatchesSpectralRayleighI
   // moments m0, m2 by quadrature, Rayleigh peaks at the zero up-crossing rate ν0 = √(m2/m0)/2π (Rice 1944 in the
   // narrow-band limit), and Q_LT(x) = Σ p ν0 exp(−x²/2m0) / Σ p ν0 = 1e-8 solved by bisection.
   seaway::engine::WamitOptions options;
-  options.prefix = std::string(SEAWAY_SHARED_DIR) + "/reference/wamit_sphere/sphere";
+  options.prefix = std::string(SEAWAY_DATA_DIR) + "/reference/wamit_sphere/sphere";
   auto hydro = seaway::engine::WamitReader(options).read();
   auto body = seaway::engine::read_cummins_body(seaway::test::sphere_body_file(), hydro);
   const seaway::engine::CumminsSimulator simulator(hydro, body);

@@ -8,9 +8,9 @@
 #include <sstream>
 #include <string>
 
-#include "seaway/engine/frank_close_fit.hpp"
-#include "seaway/engine/hydrostatics.hpp"
-#include "seaway/engine/vessel_file.hpp"
+#include "seaway/engine/hydro2d/frank_close_fit.hpp"
+#include "seaway/engine/vessel/hydrostatics.hpp"
+#include "seaway/engine/vessel/vessel_file.hpp"
 
 namespace {
 

@@ -7,15 +7,15 @@
 
 #include <cmath>
 
-#include "seaway/engine/memory_kernel_set.hpp"
-#include "seaway/engine/wamit_reader.hpp"
+#include "seaway/engine/database/memory_kernel_set.hpp"
+#include "seaway/engine/database/wamit_reader.hpp"
 
 namespace seaway::engine {
 namespace {
 
 TEST(CumminsConvolution, SteadyHarmonicHeaveForceMatchesDatabase) {
   WamitOptions options;
-  options.prefix = std::string(SEAWAY_SHARED_DIR) + "/reference/wamit_sphere/sphere";
+  options.prefix = std::string(SEAWAY_DATA_DIR) + "/reference/wamit_sphere/sphere";
   const auto db = WamitReader(options).read();
   const auto set = compute_memory_kernels(db);
   set.require_accepted();

@@ -8,7 +8,7 @@
 //  - the linear limit in a long irregular sea: variance against Σ|H|²a_n²/2 of the same components and
 //    ∫|H|²S dω with the sampling error of a record of length T (Bendat & Piersol 2010, eq. 8.115:
 //    Var σ̂² ≈ (2π/T)∫S² dω for a one-sided S in rad/s), and the Welch spectrum against |H|²S.
-// Sphere data: /work/shared/reference/wamit_sphere/README.md (mass = ρ·261.364 m³, C33 = ρg·78.48768 m²).
+// Sphere data: tests/data/reference/wamit_sphere/README.md (mass = ρ·261.364 m³, C33 = ρg·78.48768 m²).
 
 #include <gtest/gtest.h>
 
@@ -16,8 +16,8 @@
 #include <iostream>
 #include <numbers>
 
-#include "seaway/engine/cummins_model.hpp"
-#include "seaway/engine/wamit_reader.hpp"
+#include "seaway/engine/cummins/cummins_model.hpp"
+#include "seaway/engine/database/wamit_reader.hpp"
 #include "seaway/kernels/error.hpp"
 #include "seaway/kernels/welch.hpp"
 #include "seaway/spectra/parametric_spectra.hpp"
@@ -28,7 +28,7 @@ namespace {
 const HydroDatabase& sphere() {
   static const HydroDatabase db = [] {
     WamitOptions options;
-    options.prefix = std::string(SEAWAY_SHARED_DIR) + "/reference/wamit_sphere/sphere";
+    options.prefix = std::string(SEAWAY_DATA_DIR) + "/reference/wamit_sphere/sphere";
     return WamitReader(options).read();
   }();
   return db;

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "seaway/engine/frank_close_fit.hpp"
+#include "seaway/engine/hydro2d/frank_close_fit.hpp"
 
 namespace {
 

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "seaway/engine/hydrostatics.hpp"
-#include "seaway/engine/strip_theory.hpp"
-#include "seaway/engine/vessel_file.hpp"
+#include "seaway/engine/vessel/hydrostatics.hpp"
+#include "seaway/engine/strip/strip_theory.hpp"
+#include "seaway/engine/vessel/vessel_file.hpp"
 
 namespace {
 

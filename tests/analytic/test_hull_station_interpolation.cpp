@@ -16,10 +16,10 @@
 #include <sstream>
 #include <string>
 
-#include "seaway/engine/frank_close_fit.hpp"
-#include "seaway/engine/hull.hpp"
-#include "seaway/engine/hydrostatics.hpp"
-#include "seaway/engine/offsets_table.hpp"
+#include "seaway/engine/hydro2d/frank_close_fit.hpp"
+#include "seaway/engine/vessel/hull.hpp"
+#include "seaway/engine/vessel/hydrostatics.hpp"
+#include "seaway/engine/vessel/offsets_table.hpp"
 
 namespace {
 

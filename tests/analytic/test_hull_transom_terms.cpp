@@ -18,7 +18,8 @@
 #include <iostream>
 #include <numbers>
 
-#include "seaway/engine/strip_theory.hpp"
+#include "seaway/engine/vessel/vessel_file.hpp"
+#include "seaway/engine/strip/strip_theory.hpp"
 
 namespace {
 

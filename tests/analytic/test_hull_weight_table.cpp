@@ -16,8 +16,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "seaway/engine/mass_model.hpp"
-#include "seaway/engine/sectional_loads.hpp"
+#include "seaway/engine/vessel/vessel_file.hpp"
+#include "seaway/engine/vessel/mass_model.hpp"
+#include "seaway/engine/strip/sectional_loads.hpp"
 
 namespace {
 
@@ -64,7 +65,7 @@ TEST(HullWeightTable, LumpingMatchesBruteForceAndKeepsMoments) {
 
 Vessel vessel_with_table() {
   Vessel plain = seaway::test::wigley_vessel(0.05);
-  VesselSpec spec = plain.spec;
+  VesselSpec spec = seaway::test::wigley_spec(0.05);
   auto items = table();
   // Scale the blocks to the ship mass (the displacement), keeping their shape.
   for (auto& item : items) item.mass *= plain.mass.mass / 85.0;
@@ -77,7 +78,7 @@ Vessel vessel_with_table() {
 TEST(HullWeightTable, LcgAndKyyFromTheTable) {
   const Vessel vessel = vessel_with_table();
   double m = 0.0, first = 0.0, second = 0.0;
-  for (const auto& item : vessel.spec.weights) {
+  for (const auto& item : vessel.weights) {
     const double a = item.x_from, b = item.x_to;
     m += item.mass;
     first += item.mass * 0.5 * (a + b);

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "seaway/engine/hydrostatics.hpp"
+#include "seaway/engine/vessel/hydrostatics.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// Ikeda's viscous roll damping components (engine/include/seaway/engine/ikeda_roll_damping.hpp; issue 3
+// Ikeda's viscous roll damping components (engine/include/seaway/engine/strip/ikeda_roll_damping.hpp; issue 3
 // "Viscous roll damping", issue 5 "Other forces"). References, cited at each check:
 // [H81]   Himeno 1981, "Prediction of ship roll damping — state of the art", Univ. Michigan NA&ME report 239.
 // [IHT78] Ikeda, Himeno & Tanaka 1978, "A prediction method for ship roll damping", Univ. Osaka Pref. report 00405.
@@ -12,10 +12,11 @@
 #include <cstdio>
 #include <numbers>
 
-#include "seaway/engine/hydrostatics.hpp"
-#include "seaway/engine/ikeda_roll_damping.hpp"
-#include "seaway/engine/modal_model.hpp"
-#include "seaway/engine/strip_theory.hpp"
+#include "seaway/engine/vessel/vessel_file.hpp"
+#include "seaway/engine/vessel/hydrostatics.hpp"
+#include "seaway/engine/strip/ikeda_roll_damping.hpp"
+#include "seaway/engine/modal/modal_model.hpp"
+#include "seaway/engine/strip/strip_theory.hpp"
 #include "test_modal_fixture.hpp"
 
 namespace {

@@ -14,7 +14,7 @@
 #include <complex>
 #include <iostream>
 
-#include "seaway/engine/integrator.hpp"
+#include "seaway/engine/timedomain/integrator.hpp"
 
 namespace seaway::engine {
 namespace {

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "seaway/engine/memory_kernel_set.hpp"
-#include "seaway/engine/wamit_reader.hpp"
+#include "seaway/engine/database/memory_kernel_set.hpp"
+#include "seaway/engine/database/wamit_reader.hpp"
 #include "seaway/kernels/error.hpp"
 
 namespace seaway::engine {
@@ -22,7 +22,7 @@ namespace {
 
 HydroDatabase sphere() {
   WamitOptions options;
-  options.prefix = std::string(SEAWAY_SHARED_DIR) + "/reference/wamit_sphere/sphere";
+  options.prefix = std::string(SEAWAY_DATA_DIR) + "/reference/wamit_sphere/sphere";
   options.g = 9.81;
   return WamitReader(options).read();
 }

@@ -8,7 +8,8 @@
 #include <sstream>
 
 #include "../support/run_cli.hpp"
-#include "seaway/engine/modal_model.hpp"
+#include "seaway/engine/vessel/vessel_file.hpp"
+#include "seaway/engine/modal/modal_model.hpp"
 
 namespace {
 

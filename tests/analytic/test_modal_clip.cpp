@@ -1,4 +1,4 @@
-// The modal simulator's fast station clip (engine/src/modal_internal.hpp, docs/time_domain.md "Modal
+// The modal simulator's fast station clip (engine/src/modal/modal_internal.hpp, docs/time_domain.md "Modal
 // simulator: benchmark") against the generic Sutherland–Hodgman clip of station_hydrostatics.hpp
 // (clip_section, itself tested against the hydrostatics module in test_station_hydrostatics): area and
 // centroid of the part of each closed section of the example merchant hull and of a non-convex section
@@ -12,9 +12,9 @@
 #include <random>
 #include <vector>
 
-#include "../../engine/src/modal_internal.hpp"
-#include "seaway/engine/hydrostatics.hpp"
-#include "seaway/engine/station_hydrostatics.hpp"
+#include "../../engine/src/modal/modal_internal.hpp"
+#include "seaway/engine/vessel/hydrostatics.hpp"
+#include "seaway/engine/vessel/station_hydrostatics.hpp"
 #include "test_modal_fixture.hpp"
 
 namespace seaway::engine {

@@ -13,9 +13,9 @@
 #include <numbers>
 #include <thread>
 
-#include "seaway/engine/hydrostatics.hpp"
-#include "seaway/engine/modal_decay.hpp"
-#include "seaway/engine/modal_model.hpp"
+#include "seaway/engine/vessel/hydrostatics.hpp"
+#include "seaway/engine/modal/modal_decay.hpp"
+#include "seaway/engine/modal/modal_model.hpp"
 #include "seaway/kernels/error.hpp"
 #include "test_modal_fixture.hpp"
 

@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "seaway/engine/simulator.hpp"
-#include "seaway/engine/vessel_file.hpp"
+#include "seaway/engine/timedomain/simulator.hpp"
+#include "seaway/engine/vessel/vessel_file.hpp"
 #include "seaway/spectra/parametric_spectra.hpp"
 
 namespace seaway::test {

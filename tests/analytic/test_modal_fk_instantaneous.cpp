@@ -1,5 +1,5 @@
 // The Froude–Krylov option on the instantaneous contour of the modal model (ModalSimulatorOptions::fk_instantaneous,
-// engine/src/modal_fk_instantaneous.hpp; issue 5 "An option integrates the depth-attenuated incident pressure over
+// engine/src/modal/modal_fk_instantaneous.hpp; issue 5 "An option integrates the depth-attenuated incident pressure over
 // the instantaneous contour"; docs/time_domain.md "Froude–Krylov on the instantaneous contour"). References:
 //  - the incident pressure summed directly over the components (deep-water linear wave, p_d = ρ g a e^{kZ} cos θ);
 //  - a brute-force integration in this file of the total incident pressure −ρ g Z + p_d over the station's wet
@@ -14,10 +14,10 @@
 #include <numbers>
 #include <thread>
 
-#include "../../engine/src/modal_fk_instantaneous.hpp"
-#include "seaway/engine/hydrostatics.hpp"
-#include "seaway/engine/modal_model.hpp"
-#include "seaway/engine/station_hydrostatics.hpp"
+#include "../../engine/src/modal/modal_fk_instantaneous.hpp"
+#include "seaway/engine/vessel/hydrostatics.hpp"
+#include "seaway/engine/modal/modal_model.hpp"
+#include "seaway/engine/vessel/station_hydrostatics.hpp"
 #include "seaway/spectra/parametric_spectra.hpp"
 #include "test_modal_fixture.hpp"
 

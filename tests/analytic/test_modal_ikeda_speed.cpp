@@ -10,9 +10,10 @@
 #include <cstdio>
 #include <numbers>
 
-#include "seaway/engine/ikeda_roll_damping.hpp"
-#include "seaway/engine/modal_model.hpp"
-#include "seaway/engine/modal_sections_cache.hpp"
+#include "seaway/engine/vessel/vessel_file.hpp"
+#include "seaway/engine/strip/ikeda_roll_damping.hpp"
+#include "seaway/engine/modal/modal_model.hpp"
+#include "seaway/engine/modal/modal_sections_cache.hpp"
 #include "test_modal_fixture.hpp"
 
 namespace {

@@ -19,10 +19,10 @@
 #include <iostream>
 #include <numbers>
 
-#include "seaway/engine/hydrostatics.hpp"
-#include "seaway/engine/modal_model.hpp"
-#include "seaway/engine/station_hydrostatics.hpp"
-#include "seaway/engine/vessel_file.hpp"
+#include "seaway/engine/vessel/hydrostatics.hpp"
+#include "seaway/engine/modal/modal_model.hpp"
+#include "seaway/engine/vessel/station_hydrostatics.hpp"
+#include "seaway/engine/vessel/vessel_file.hpp"
 
 namespace seaway::engine {
 namespace {

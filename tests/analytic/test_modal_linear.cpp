@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "seaway/engine/modal_model.hpp"
+#include "seaway/engine/modal/modal_model.hpp"
 #include "test_modal_fixture.hpp"
 
 namespace {

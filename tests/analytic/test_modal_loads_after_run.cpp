@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "seaway/engine/modal_model.hpp"
+#include "seaway/engine/modal/modal_model.hpp"
 #include "seaway/spectra/parametric_spectra.hpp"
 #include "test_modal_fixture.hpp"
 

@@ -33,10 +33,10 @@
 #include <iostream>
 #include <numbers>
 
-#include "seaway/engine/hull.hpp"
-#include "seaway/engine/modal_model.hpp"
-#include "seaway/engine/station_hydrostatics.hpp"
-#include "seaway/engine/vessel_file.hpp"
+#include "seaway/engine/vessel/hull.hpp"
+#include "seaway/engine/modal/modal_model.hpp"
+#include "seaway/engine/vessel/station_hydrostatics.hpp"
+#include "seaway/engine/vessel/vessel_file.hpp"
 
 namespace {
 
@@ -51,7 +51,7 @@ engine::Vessel parametric_roll_vessel() {
 // GM [m] of the vessel in calm water or frozen in the wave ζ(x) = a cos(k x) (a > 0: crest amidships, a < 0:
 // trough amidships), free to heave and trim: GZ(φ)/sin φ at φ = 0.5° from the station hydrostatics' equilibrium.
 double gm_in_wave(const engine::Vessel& v, double a, double k, double phase = 0.0) {
-  const engine::StationHydrostatics model(v.hull, v.spec.rho, v.spec.g);
+  const engine::StationHydrostatics model(v.hull, v.rho, v.g);
   const Eigen::Vector3d g_body(v.mass.lcg, 0.0, v.mass.zg);
   const double heel = 0.5 * deg;
   std::function<double(double)> elevation;
@@ -160,7 +160,7 @@ constexpr double wave_omega = 0.776, steepness = 1.0 / 25.0;
 TEST(ModalParametricRoll, HeadSeaRollGrowsNonlinearAndStaysSmallLinear) {
   const auto start = std::chrono::steady_clock::now();
   const auto vessel = parametric_roll_vessel();
-  const double g = vessel.spec.g;
+  const double g = vessel.g;
   // The wave: λ = 2πg/ω² = 102 m ≈ L = 100 m, H = λ/25; head seas at U = 2.2 m/s, ω_e = ω + ω²U/g = 0.911 rad/s
   // (the U that puts ω_e at the peak of the Floquet growth rate below, about twice the roll frequency at the mean
   // GM in the wave).
@@ -268,7 +268,7 @@ TEST(ModalParametricRoll, HeadSeaRollGrowsNonlinearAndStaysSmallLinear) {
 // first instability region; the prediction needs the GM the ship actually sees.)
 TEST(ModalParametricRoll, NoGrowthAtZeroSpeedWhereTheHillEquationIsStable) {
   const auto vessel = parametric_roll_vessel();
-  const double g = vessel.spec.g, omega = wave_omega, k = omega * omega / g;
+  const double g = vessel.g, omega = wave_omega, k = omega * omega / g;
   const double amplitude = 0.5 * steepness * 2.0 * std::numbers::pi / k;
   engine::RunSettings settings;
   settings.dt = 0.1;
@@ -284,7 +284,7 @@ TEST(ModalParametricRoll, NoGrowthAtZeroSpeedWhereTheHillEquationIsStable) {
   ASSERT_EQ(r.status, engine::RunStatus::completed) << r.reason;
   // GM along the trajectory over one encounter period from t0 = 300 s (ζ(x, t) = A cos(ω_e t + k x) in head seas,
   // the ramp long over), heave and pitch interpolated linearly between the samples.
-  const engine::StationHydrostatics model(vessel.hull, vessel.spec.rho, g);
+  const engine::StationHydrostatics model(vessel.hull, vessel.rho, g);
   const double heel = 0.5 * deg, t0 = 300.0, period = 2.0 * std::numbers::pi / omega;
   auto at = [&](const std::vector<double>& x, double t) {
     const double u = t / settings.dt;

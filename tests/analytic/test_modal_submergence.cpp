@@ -1,5 +1,5 @@
 // The submergence correction β′ = β ∫_S N² dl / ∫_S0 N² dl of the modal amplitudes (seed 000 eq. 39e;
-// engine/src/modal_submergence.hpp), per station, against closed forms:
+// engine/src/modal/modal_submergence.hpp), per station, against closed forms:
 //  - a wall-sided box section (half breadth b, draft T), heaved and heeled: the wet side heights
 //    z± = (level ± b sin φ)/cos φ give ∫N2² = 2T + z₊ + z₋, ∫N3² = 2b, ∫N4² = (2T³ + z₊³ + z₋³ + 2b³)/3
 //    (N4 = −z on the sides, −y on the bottom);
@@ -17,8 +17,8 @@
 #include <iostream>
 #include <numbers>
 
-#include "../../engine/src/modal_submergence.hpp"
-#include "seaway/engine/modal_model.hpp"
+#include "../../engine/src/modal/modal_submergence.hpp"
+#include "seaway/engine/modal/modal_model.hpp"
 #include "test_modal_fixture.hpp"
 
 namespace seaway::engine {

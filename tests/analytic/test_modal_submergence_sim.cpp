@@ -16,9 +16,9 @@
 #include <numbers>
 #include <thread>
 
-#include "seaway/engine/modal_decay.hpp"
-#include "seaway/engine/modal_model.hpp"
-#include "seaway/engine/rigid_body.hpp"
+#include "seaway/engine/modal/modal_decay.hpp"
+#include "seaway/engine/modal/modal_model.hpp"
+#include "seaway/engine/geometry/rigid_body.hpp"
 #include "test_modal_fixture.hpp"
 
 namespace {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "seaway/engine/modal_model.hpp"
-#include "seaway/engine/strip_theory.hpp"
+#include "seaway/engine/modal/modal_model.hpp"
+#include "seaway/engine/strip/strip_theory.hpp"
 #include "test_modal_fixture.hpp"
 
 namespace {

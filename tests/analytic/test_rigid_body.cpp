@@ -17,9 +17,9 @@
 #include <iostream>
 #include <tuple>
 
-#include "seaway/engine/integrator.hpp"
-#include "seaway/engine/rigid_body.hpp"
-#include "seaway/engine/strip_theory.hpp"
+#include "seaway/engine/timedomain/integrator.hpp"
+#include "seaway/engine/geometry/rigid_body.hpp"
+#include "seaway/engine/strip/strip_theory.hpp"
 #include "seaway/kernels/error.hpp"
 #include "test_modal_fixture.hpp"
 

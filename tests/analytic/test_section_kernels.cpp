@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "../support/run_cli.hpp"
-#include "seaway/engine/frank_close_fit.hpp"
+#include "seaway/engine/hydro2d/frank_close_fit.hpp"
 #include "seaway/kernels/csv.hpp"
 #include "seaway/kernels/parse.hpp"
 #include "seaway/kernels/retardation_kernel.hpp"

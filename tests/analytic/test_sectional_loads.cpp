@@ -10,7 +10,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "seaway/engine/sectional_loads.hpp"
+#include "seaway/engine/strip/sectional_loads.hpp"
 
 namespace {
 
@@ -71,7 +71,7 @@ TEST_F(SectionalLoads, VanishAtBothEnds) {
 
 TEST_F(SectionalLoads, LongWavesGiveNoLoads) {
   // Midship VBM relative to the quasi-static scale ρ g ζa B L² (Wigley, head seas): decreasing to 0 as kL → 0.
-  const double scale = vessel.spec.rho * vessel.spec.g * 0.3 * 9.0;
+  const double scale = vessel.rho * vessel.g * 0.3 * 9.0;
   const double at_05 = std::abs(sectional_loads(model, vessel, weights, {0.0}, 0.5, pi, 0.0).loads[0].vertical_bending);
   const double at_02 = std::abs(sectional_loads(model, vessel, weights, {0.0}, 0.2, pi, 0.0).loads[0].vertical_bending);
   const double peak = std::abs(sectional_loads(model, vessel, weights, {0.0}, 4.5, pi, 0.0).loads[0].vertical_bending);

@@ -15,9 +15,9 @@
 #include <iostream>
 #include <numbers>
 
-#include "seaway/engine/hull.hpp"
-#include "seaway/engine/hydrostatics.hpp"
-#include "seaway/engine/station_hydrostatics.hpp"
+#include "seaway/engine/vessel/hull.hpp"
+#include "seaway/engine/vessel/hydrostatics.hpp"
+#include "seaway/engine/vessel/station_hydrostatics.hpp"
 
 namespace seaway::engine {
 namespace {

@@ -11,7 +11,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "seaway/engine/strip_theory.hpp"
+#include "seaway/engine/strip/strip_theory.hpp"
 
 namespace {
 
@@ -111,7 +111,7 @@ TEST_F(StripTheory, HaskindDiffractionMatchesDirectSolutionInBeamSeas) {
 TEST_F(StripTheory, LongWaveLimits) {
   // kL = 0.019: the ship follows the wave, heave → 1 and pitch → the wave slope k (head seas). The
   // remainder is O(kL) (inertia, the wave's variation along the ship): observed 2.7 % at kL = 0.077.
-  const double omega = 0.25, k = omega * omega / vessel.spec.g;
+  const double omega = 0.25, k = omega * omega / vessel.g;
   const auto r = model.response(omega, pi, 0.0);
   EXPECT_NEAR(std::abs(r.rao(2)), 1.0, 2e-2);
   EXPECT_NEAR(std::abs(r.rao(4)) / k, 1.0, 2e-2);
@@ -146,7 +146,7 @@ TEST_F(StripTheory, OvertakingWavesUseTheHermitianContinuation) {
     }
   }
   // Far beyond the crossing the waves are short (kL ≈ 75): the RAOs are finite and small.
-  const double crossing = vessel.spec.g / 1.0;
+  const double crossing = vessel.g / 1.0;
   const auto beyond = model.response(1.6 * crossing, 0.0, 1.0);
   ASSERT_LT(beyond.omega_e, 0.0);
   EXPECT_TRUE(beyond.rao.allFinite());

@@ -1,6 +1,6 @@
 // The WAMIT sphere's memory kernels rebuild its added mass (issue 4 "Kernel round trip"):
 // a(ω) = A∞ − (1/ω) ∫₀^T K̇(t) sin ωt dt with A∞ from the file's period-0 rows, against the file's A(ω).
-// Reference data: ../shared/reference/wamit_sphere/sphere.1 (WAMIT v7.2, BEMIO example).
+// Reference data: tests/data/reference/wamit_sphere/sphere.1 (WAMIT v7.2, BEMIO example).
 
 #include <gtest/gtest.h>
 
@@ -9,15 +9,15 @@
 #include <numbers>
 #include <vector>
 
-#include "seaway/engine/memory_kernel_set.hpp"
-#include "seaway/engine/wamit_reader.hpp"
+#include "seaway/engine/database/memory_kernel_set.hpp"
+#include "seaway/engine/database/wamit_reader.hpp"
 
 namespace seaway::engine {
 namespace {
 
 HydroDatabase sphere() {
   WamitOptions options;
-  options.prefix = std::string(SEAWAY_SHARED_DIR) + "/reference/wamit_sphere/sphere";
+  options.prefix = std::string(SEAWAY_DATA_DIR) + "/reference/wamit_sphere/sphere";
   options.g = 9.81;
   return WamitReader(options).read();
 }

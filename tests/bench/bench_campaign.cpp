@@ -25,8 +25,8 @@
 #include <string>
 #include <thread>
 
-#include "seaway/engine/campaign.hpp"
-#include "seaway/engine/campaign_runner.hpp"
+#include "seaway/engine/campaign/campaign.hpp"
+#include "seaway/engine/campaign/campaign_runner.hpp"
 
 namespace {
 
@@ -35,7 +35,7 @@ const std::string dir = std::filesystem::temp_directory_path() / ("seaway_bench_
 std::string campaign_text(int realizations_per_state, double duration) {
   std::ofstream(dir + "/body.txt") << "modes heave\nmass 267898.1\nstiffness 3 3 788943.74\n";
   std::ostringstream t;
-  t << "name = \"bench\"\n[vessel]\nwamit = \"" << SEAWAY_SHARED_DIR << "/reference/wamit_sphere/sphere\"\n"
+  t << "name = \"bench\"\n[vessel]\nwamit = \"" << SEAWAY_DATA_DIR << "/reference/wamit_sphere/sphere\"\n"
     << "mass_file = \"body.txt\"\n[seas]\n"
     << "[[seas.states]]\nhs = 1.0\ntz = 5.0\nprobability = 0.5\n"
     << "[[seas.states]]\nhs = 2.0\ntz = 6.0\nprobability = 0.35\n"

@@ -11,7 +11,8 @@
 #include <ctime>
 #include <numbers>
 
-#include "seaway/engine/strip_theory.hpp"
+#include "seaway/engine/vessel/vessel_file.hpp"
+#include "seaway/engine/strip/strip_theory.hpp"
 
 int main(int argc, char** argv) {
   using namespace seaway::engine;

@@ -20,7 +20,8 @@
 #include <numbers>
 #include <string>
 
-#include "seaway/engine/modal_model.hpp"
+#include "seaway/engine/vessel/vessel_file.hpp"
+#include "seaway/engine/modal/modal_model.hpp"
 #include "seaway/spectra/parametric_spectra.hpp"
 
 namespace {
@@ -93,7 +94,7 @@ int main(int argc, char** argv) {
   auto spec = engine::read_vessel_file(std::string(SEAWAY_SOURCE_DIR) + "/examples/merchant_lewis.toml");
   spec.stations = 20;
   const auto vessel = engine::build_vessel(spec);
-  const double speed = 0.15 * std::sqrt(vessel.spec.g * vessel.hull.length);
+  const double speed = 0.15 * std::sqrt(vessel.g * vessel.hull.length);
   const auto built = std::chrono::steady_clock::now();
   engine::ModalSimulatorOptions options;
   const engine::ModalSimulator sim(vessel, speed, options);

@@ -11,8 +11,8 @@
 #include <numbers>
 #include <string>
 
-#include "seaway/engine/cummins_model.hpp"
-#include "seaway/engine/wamit_reader.hpp"
+#include "seaway/engine/cummins/cummins_model.hpp"
+#include "seaway/engine/database/wamit_reader.hpp"
 #include "seaway/spectra/parametric_spectra.hpp"
 
 namespace {
@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--duration") == 0) duration = std::stod(argv[i + 1]);
   }
   seaway::engine::WamitOptions options;
-  options.prefix = std::string(SEAWAY_SHARED_DIR) + "/reference/wamit_sphere/sphere";
+  options.prefix = std::string(SEAWAY_DATA_DIR) + "/reference/wamit_sphere/sphere";
   const auto db = seaway::engine::WamitReader(options).read();
   const auto body = sphere_body(db);
   seaway::engine::CumminsSettings settings;

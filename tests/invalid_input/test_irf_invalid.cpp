@@ -17,7 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::vector<std::string> sphere_lines() {
-  std::ifstream in(std::string(SEAWAY_SHARED_DIR) + "/reference/wamit_sphere/sphere.1");
+  std::ifstream in(std::string(SEAWAY_DATA_DIR) + "/reference/wamit_sphere/sphere.1");
   std::vector<std::string> lines;
   std::string line;
   while (std::getline(in, line)) lines.push_back(line);

@@ -31,9 +31,9 @@ std::string write_file(const std::string& name, const std::string& text) {
   return path;
 }
 
-const std::string sphere = std::string(SEAWAY_SHARED_DIR) + "/reference/wamit_sphere/sphere";
+const std::string sphere = std::string(SEAWAY_DATA_DIR) + "/reference/wamit_sphere/sphere";
 
-// The sphere of /work/shared/reference/wamit_sphere/README.md in heave: m = ρ·261.364 m³, C33 = ρg·78.48768 m².
+// The sphere of tests/data/reference/wamit_sphere/README.md in heave: m = ρ·261.364 m³, C33 = ρg·78.48768 m².
 std::string body_file() {
   return write_file("sphere_body.txt", "modes heave\nmass 267898.1\nstiffness 3 3 788943.74\n");
 }

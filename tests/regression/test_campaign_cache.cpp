@@ -15,9 +15,10 @@
 #include "../../db/src/schema.hpp"
 #include "../analytic/test_campaign_fixture.hpp"
 #include "seaway/db/campaign_store.hpp"
-#include "seaway/engine/campaign.hpp"
-#include "seaway/engine/hydro_cache.hpp"
-#include "seaway/engine/modal_sections_cache.hpp"
+#include "seaway/engine/vessel/vessel_file.hpp"
+#include "seaway/engine/campaign/campaign.hpp"
+#include "seaway/engine/campaign/hydro_cache.hpp"
+#include "seaway/engine/modal/modal_sections_cache.hpp"
 
 namespace {
 

@@ -1,6 +1,6 @@
 // The campaign file: the key table in docs/campaigns.md matches the code's, defaults, and the expansion of a
 // scatter diagram into conditions against a brute-force count of the IACS Rec. 34 table
-// (/work/shared/reference/iacs_rec34_north_atlantic.csv).
+// (tests/data/reference/iacs_rec34_north_atlantic.csv).
 
 #include <gtest/gtest.h>
 
@@ -9,12 +9,12 @@
 #include <numeric>
 #include <sstream>
 
-#include "seaway/engine/campaign.hpp"
+#include "seaway/engine/campaign/campaign.hpp"
 #include "seaway/spectra/scatter_diagram.hpp"
 
 namespace {
 
-const std::string iacs = std::string(SEAWAY_SHARED_DIR) + "/reference/iacs_rec34_north_atlantic.csv";
+const std::string iacs = std::string(SEAWAY_DATA_DIR) + "/reference/iacs_rec34_north_atlantic.csv";
 
 TEST(CampaignFile, DocsHoldTheCurrentKeyTable) {
   std::ifstream in(std::string(SEAWAY_SOURCE_DIR) + "/docs/campaigns.md");

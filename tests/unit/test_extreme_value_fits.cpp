@@ -24,7 +24,7 @@ namespace seaway::kernels {
 namespace {
 
 std::vector<double> port_pirie() {
-  const std::string path = std::string(SEAWAY_SHARED_DIR) + "/reference/portpirie_annual_maxima.csv";
+  const std::string path = std::string(SEAWAY_DATA_DIR) + "/reference/portpirie_annual_maxima.csv";
   if (!std::filesystem::exists(path)) return {};
   const auto table = read_csv(path);
   return table.numeric_column(table.column_index("SeaLevel"));

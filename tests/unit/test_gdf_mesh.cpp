@@ -5,8 +5,8 @@
 
 #include <fstream>
 
-#include "seaway/engine/gdf_mesh.hpp"
-#include "seaway/engine/hydrostatics.hpp"
+#include "seaway/engine/vessel/gdf_mesh.hpp"
+#include "seaway/engine/vessel/hydrostatics.hpp"
 
 namespace {
 

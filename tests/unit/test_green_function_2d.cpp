@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "seaway/engine/green_function_2d.hpp"
+#include "seaway/engine/hydro2d/green_function_2d.hpp"
 
 namespace {
 

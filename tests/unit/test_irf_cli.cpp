@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "seaway/engine/memory_kernel_set.hpp"
-#include "seaway/engine/wamit_reader.hpp"
+#include "seaway/engine/database/memory_kernel_set.hpp"
+#include "seaway/engine/database/wamit_reader.hpp"
 
 namespace seaway::engine {
 namespace {
 
-const std::string kSphere = std::string(SEAWAY_SHARED_DIR) + "/reference/wamit_sphere/sphere";
+const std::string kSphere = std::string(SEAWAY_DATA_DIR) + "/reference/wamit_sphere/sphere";
 
 std::string run(const std::string& arguments) {
   const std::string command = std::string(SEAWAY_EXE) + " --quiet irf --wamit " + kSphere + " " + arguments;

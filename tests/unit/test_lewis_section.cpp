@@ -7,8 +7,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "seaway/engine/frank_close_fit.hpp"
-#include "seaway/engine/lewis_section.hpp"
+#include "seaway/engine/hydro2d/frank_close_fit.hpp"
+#include "seaway/engine/geometry/lewis_section.hpp"
 
 namespace {
 

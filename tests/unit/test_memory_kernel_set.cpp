@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "seaway/engine/memory_kernel_set.hpp"
+#include "seaway/engine/database/memory_kernel_set.hpp"
 #include "seaway/kernels/error.hpp"
 
 namespace seaway::engine {

@@ -10,7 +10,7 @@
 using namespace seaway::spectra;
 
 namespace {
-const std::string iacs = std::string(SEAWAY_SHARED_DIR) + "/reference/iacs_rec34_north_atlantic.csv";
+const std::string iacs = std::string(SEAWAY_DATA_DIR) + "/reference/iacs_rec34_north_atlantic.csv";
 }
 
 TEST(ScatterDiagram, ReadsIacsRec34) {

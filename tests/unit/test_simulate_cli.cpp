@@ -10,15 +10,15 @@
 #include <string>
 
 #include "../support/run_cli.hpp"
-#include "seaway/engine/cummins_model.hpp"
-#include "seaway/engine/wamit_reader.hpp"
+#include "seaway/engine/cummins/cummins_model.hpp"
+#include "seaway/engine/database/wamit_reader.hpp"
 
 namespace {
 
-const std::string sphere = std::string(SEAWAY_SHARED_DIR) + "/reference/wamit_sphere/sphere";
+const std::string sphere = std::string(SEAWAY_DATA_DIR) + "/reference/wamit_sphere/sphere";
 
 std::string body_file() {
-  // The sphere of /work/shared/reference/wamit_sphere/README.md in heave: m = ρ·261.364 m³, C33 = ρg·78.48768 m².
+  // The sphere of tests/data/reference/wamit_sphere/README.md in heave: m = ρ·261.364 m³, C33 = ρg·78.48768 m².
   const std::string path = ::testing::TempDir() + "simulate_body_" +
                            ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
   std::ofstream(path) << "modes heave   # active modes\nmass 267898.1\nstiffness 3 3 788943.74\n";

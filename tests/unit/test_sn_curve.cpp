@@ -21,7 +21,7 @@ double cell(const CsvTable& table, std::size_t row, const std::string& column) {
 }
 
 TEST(SnCurve, EmbeddedTableEqualsReferenceCsv) {
-  const std::string path = std::string(SEAWAY_SHARED_DIR) + "/reference/dnv_rp_c203_sn_curves.csv";
+  const std::string path = std::string(SEAWAY_DATA_DIR) + "/reference/dnv_rp_c203_sn_curves.csv";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "reference table not present: " << path;
   const auto table = read_csv(path);
   const auto rows = dnv_rp_c203_table();

@@ -75,7 +75,7 @@ TEST(StatisticsCli, SpectralFatigueJson) {
 }
 
 TEST(StatisticsCli, ExtremesGevOnPortPirie) {
-  const std::string path = std::string(SEAWAY_SHARED_DIR) + "/reference/portpirie_annual_maxima.csv";
+  const std::string path = std::string(SEAWAY_DATA_DIR) + "/reference/portpirie_annual_maxima.csv";
   if (!std::filesystem::exists(path)) GTEST_SKIP();
   const auto result = test::run_cli("extremes " + path + " --fit gev --return-periods 10,100");
   ASSERT_EQ(result.exit_code, 0) << result.output;

@@ -1,4 +1,4 @@
-// WAMIT reader spot checks against the files in ../shared/reference/wamit_sphere (values quoted from
+// WAMIT reader spot checks against the files in tests/data/reference/wamit_sphere (values quoted from
 // sphere.1 and sphere.3, dimensionalised by hand with the README's rules: A = ρ L^k Ā, B = ρ ω L^k B̄,
 // X = ρ g L^m X̄, C = ρ g L^k C̄).
 
@@ -9,13 +9,13 @@
 #include <fstream>
 #include <numbers>
 
-#include "seaway/engine/wamit_reader.hpp"
+#include "seaway/engine/database/wamit_reader.hpp"
 #include "seaway/kernels/error.hpp"
 
 namespace seaway::engine {
 namespace {
 
-const std::string kSphere = std::string(SEAWAY_SHARED_DIR) + "/reference/wamit_sphere/sphere";
+const std::string kSphere = std::string(SEAWAY_DATA_DIR) + "/reference/wamit_sphere/sphere";
 constexpr double kRho = 1025.0, kG = 9.81;
 
 HydroDatabase sphere(double ulen = 1.0) {

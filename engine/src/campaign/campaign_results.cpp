@@ -1,0 +1,568 @@
+// The results of a campaign from its database (campaign_results.hpp). The step streams the database
+// condition by condition: it holds the statistics and peaks of one condition (of one response for the peaks)
+// and, across conditions, only per-condition accumulators (fitted parameters, bootstrap replicate values,
+// operability ratios), so its memory does not grow with the realization count (docs/campaigns.md "Memory of
+// the results step").
+#include "seaway/engine/campaign/campaign_results.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <numbers>
+#include <numeric>
+#include <tuple>
+
+#include "campaign_long_term.hpp"
+#include "seaway/kernels/extreme_value_fits.hpp"
+#include "seaway/kernels/extreme_value_inference.hpp"
+#include "seaway/kernels/long_term.hpp"
+
+namespace seaway::engine {
+
+namespace {
+
+struct ConditionData {
+  std::int64_t id = 0;
+  double hs = 0, tz = 0, tp = 0, heading = 0, speed = 0, probability = 0;
+  std::int64_t cell = -1, hs_index = -1, period_index = -1;
+  std::int64_t realizations = 0;  // done
+};
+
+// One response of one condition, per done realization in key order.
+struct Samples {
+  std::vector<double> max, min, std_dev, damage;
+  std::vector<std::int64_t> upcrossings;
+  [[nodiscard]] std::size_t size() const { return max.size(); }
+};
+using ConditionStatistics = std::map<std::string, Samples>;
+
+struct Reference {
+  double m0 = 0, m2 = 0, m4 = 0, nu0 = 0, damage_nb = 0, damage_dirlik = 0;
+};
+using References = std::map<std::pair<std::int64_t, std::string>, Reference>;
+
+double mean_of(const std::vector<double>& x) {
+  return x.empty() ? 0.0 : std::accumulate(x.begin(), x.end(), 0.0) / double(x.size());
+}
+
+double standard_error(const std::vector<double>& x) {
+  if (x.size() < 2) return std::nan("");
+  const double m = mean_of(x);
+  double s = 0;
+  for (const double v : x) s += (v - m) * (v - m);
+  return std::sqrt(s / double(x.size() - 1) / double(x.size()));
+}
+
+bool is_event_row(const std::string& response) {
+  return response.rfind("criterion", 0) == 0;
+}
+
+// Slamming or green water of one condition: events per zero up-crossing cycle pooled over the realizations,
+// with the binomial standard error √(p(1 − p)/cycles); {NaN, NaN} without the rows.
+std::pair<double, double> event_probability(const ConditionStatistics& stats, const CriterionSpec& criterion,
+                                            std::size_t index) {
+  const auto events = stats.find(event_response_name(criterion, index));
+  const auto output = stats.find(criterion.output);
+  if (events == stats.end() || output == stats.end()) return {std::nan(""), std::nan("")};
+  double n = 0, cycles = 0;
+  for (const auto e : events->second.upcrossings) n += double(e);
+  for (const auto c : output->second.upcrossings) cycles += double(c);
+  if (cycles <= 0) return {std::nan(""), std::nan("")};
+  const double p = n / cycles;
+  return {p, std::sqrt(std::max(p * (1 - p), 1.0 / cycles) / cycles)};
+}
+
+// The spectral (Gaussian, Rice) probability per cycle from the relative motion's moments m0, m2:
+// slamming exp(−T²/2m0 − v²/2m2) (Ochi 1964), green water exp(−F²/2m0).
+double spectral_event_probability(const CriterionSpec& criterion, double m0, double m2) {
+  if (!(m0 > 0)) return 0.0;
+  const double a = criterion.threshold * criterion.threshold / (2 * m0);
+  if (criterion.statistic == "green_water") return std::exp(-a);
+  return m2 > 0 ? std::exp(-a - criterion.velocity_threshold * criterion.velocity_threshold / (2 * m2)) : 0.0;
+}
+
+double criterion_value(const Samples& s, const std::string& statistic) {
+  std::vector<double> v;
+  for (std::size_t j = 0; j < s.size(); ++j)
+    v.push_back(statistic == "rms" ? s.std_dev[j] : std::max(std::abs(s.max[j]), std::abs(s.min[j])));
+  return mean_of(v);
+}
+
+std::vector<ConditionData> read_conditions(db::Connection& con) {
+  std::vector<ConditionData> out;
+  auto q = con.prepare(
+      "SELECT c.condition_id, hs, tz, tp, heading_deg, speed_mps, probability, coalesce(cell, -1), "
+      "coalesce(hs_index, -1), coalesce(period_index, -1) FROM conditions c LEFT JOIN condition_cells USING "
+      "(condition_id) ORDER BY c.condition_id");
+  while (q.step()) {
+    ConditionData c;
+    c.id = q.column_int(0), c.hs = q.column_double(1), c.tz = q.column_double(2), c.tp = q.column_double(3);
+    c.heading = q.column_double(4), c.speed = q.column_double(5), c.probability = q.column_double(6);
+    c.cell = q.column_int(7), c.hs_index = q.column_int(8), c.period_index = q.column_int(9);
+    out.push_back(c);
+  }
+  std::map<std::int64_t, std::size_t> index;
+  for (std::size_t i = 0; i < out.size(); ++i) index[out[i].id] = i;
+  auto counts =
+      con.prepare("SELECT condition_id, count(*) FROM realizations WHERE status = 'done' GROUP BY condition_id");
+  while (counts.step()) out[index.at(counts.column_int(0))].realizations = counts.column_int(1);
+  return out;
+}
+
+// The statistics of the done realizations of one condition (not their histograms), in key order.
+class StatisticsReader {
+ public:
+  explicit StatisticsReader(db::Connection& con)
+      : query_(con.prepare("SELECT s.response, s.max, s.min, s.std, s.upcrossings, s.damage FROM "
+                           "realization_statistics s JOIN realizations r USING (condition_id, realization_index) "
+                           "WHERE r.status = 'done' AND s.condition_id = ?1 ORDER BY s.realization_index, "
+                           "s.response")) {}
+  ConditionStatistics read(std::int64_t condition) {
+    ConditionStatistics out;
+    query_.reset();
+    query_.bind(1, condition);
+    while (query_.step()) {
+      auto& s = out[query_.column_text(0)];
+      s.max.push_back(query_.column_double(1)), s.min.push_back(query_.column_double(2));
+      s.std_dev.push_back(query_.column_double(3)), s.upcrossings.push_back(query_.column_int(4));
+      s.damage.push_back(query_.column_double(5));
+    }
+    return out;
+  }
+
+ private:
+  db::Statement query_;
+};
+
+// The peaks of one condition and response, per done realization in key order.
+class PeaksReader {
+ public:
+  explicit PeaksReader(db::Connection& con)
+      : query_(con.prepare("SELECT p.peaks FROM realization_peaks p JOIN realizations r USING (condition_id, "
+                           "realization_index) WHERE r.status = 'done' AND p.condition_id = ?1 AND p.response = ?2 "
+                           "ORDER BY p.realization_index")) {}
+  results::ConditionPeaks read(std::int64_t condition, const std::string& response) {
+    results::ConditionPeaks out;
+    query_.reset();
+    query_.bind(1, condition).bind(2, response);
+    while (query_.step()) {
+      const auto blob = query_.column_blob(0);
+      std::vector<double> values(blob.size() / sizeof(double));
+      if (!values.empty()) std::memcpy(values.data(), blob.data(), values.size() * sizeof(double));
+      out.add(values);
+    }
+    return out;
+  }
+
+ private:
+  db::Statement query_;
+};
+
+References read_references(db::Connection& con) {
+  References out;
+  auto q = con.prepare(
+      "SELECT condition_id, response, m0, m2, m4, nu0, damage_narrow_band, damage_dirlik FROM spectral_references");
+  while (q.step()) {
+    out[{q.column_int(0), q.column_text(1)}] = {q.column_double(2), q.column_double(3), q.column_double(4),
+                                                q.column_double(5), q.column_double(6), q.column_double(7)};
+  }
+  return out;
+}
+
+// The expected largest value of one record of duration t [s] of a zero-mean stationary Gaussian process with
+// moments m0, m2, m4: ν_p t independent peaks of the Rice distribution of bandwidth ε = √(1 − m2²/(m0 m4))
+// (Cartwright & Longuet-Higgins 1956; Rayleigh peaks at ε = 0), E[max] = √m0 ∫ (1 − F^N) (kernels).
+double rice_expected_maximum(const Reference& r, double t) {
+  if (!(r.m0 > 0 && r.m2 > 0 && r.m4 > 0)) return std::nan("");
+  const double nu_p = std::sqrt(r.m4 / r.m2) / (2 * std::numbers::pi);
+  const double epsilon = std::sqrt(std::clamp(1 - r.m2 * r.m2 / (r.m0 * r.m4), 0.0, 1.0 - 1e-12));
+  const double n = nu_p * t;
+  return n > 1 ? std::sqrt(r.m0) * kernels::expected_maximum_of_peaks(n, epsilon) : std::nan("");
+}
+
+// Peaks over threshold of one condition (Coles 2001 §4.3, §5.3.2): u = the `quantile` of the pooled peaks,
+// the realizations' peak sequences declustered by runs (a cluster ends at the first peak <= u; realizations
+// never join), GPD MLE of the cluster excesses (kernels::fit_gpd), rate λ = clusters per peak; the level
+// exceeded once in `target` seconds is Coles eq. 4.13 for N = ν_peaks · target peaks, its standard error the
+// delta method over (σ, ξ) plus the binomial variance λ(1 − λ)/n of λ (Coles eq. 4.15).
+template <class Add>
+void pot_results(const results::ConditionPeaks& peaks, double quantile, double t_sim, double target, Add&& add) {
+  const auto total = peaks.values.size();
+  if (total < 10 || peaks.realizations() == 0) return;
+  auto sorted = peaks.values;
+  std::sort(sorted.begin(), sorted.end());
+  const double position = quantile * double(total - 1);
+  const auto below = static_cast<std::size_t>(position);
+  const auto above = std::min(below + 1, total - 1);
+  const double u = sorted[below] + (position - double(below)) * (sorted[above] - sorted[below]);
+  std::vector<double> series;
+  series.reserve(total + peaks.realizations());
+  for (std::size_t j = 0; j < peaks.realizations(); ++j) {
+    if (j > 0) series.push_back(u);  // at the threshold: not an exceedance, ends a cluster
+    series.insert(series.end(), peaks.values.begin() + std::ptrdiff_t(peaks.offsets[j]),
+                  peaks.values.begin() + std::ptrdiff_t(peaks.offsets[j + 1]));
+  }
+  try {
+    auto fit = kernels::fit_gpd(series, u, 1);
+    const double lambda = double(fit.data.size()) / double(total);
+    fit.rate = lambda;
+    const double n = double(total) / (double(peaks.realizations()) * t_sim) * target;
+    const auto level = kernels::return_level(fit, n, 0.95, kernels::IntervalMethod::delta);
+    const double sigma = fit.params[0], xi = fit.params[1];
+    const double var_lambda = lambda * (1 - lambda) / double(total);
+    const double d_lambda = sigma * std::pow(n, xi) * std::pow(lambda, xi - 1);
+    const auto se = fit.standard_errors();
+    add("gpd_threshold", u, std::nan(""));
+    add("gpd_scale", sigma, se[0]);
+    add("gpd_shape", xi, se[1]);
+    add("gpd_rate", lambda, std::sqrt(var_lambda));
+    add("gpd_level_target", level.level,
+        std::sqrt(level.standard_error * level.standard_error + d_lambda * d_lambda * var_lambda));
+  } catch (const Error&) {
+    // fewer than 3 clusters above u, or a degenerate sample: no POT fit
+  }
+}
+
+// Everything the long-term step keeps of one response across conditions.
+struct ResponseLongTerm {
+  results::LongTermAccumulator peaks;
+  std::vector<kernels::ShortTermCondition> spectral;
+  std::vector<double> p, d_nb, d_dirlik;
+  double used = 0, top = 0;
+};
+
+class ResultsBuilder {
+ public:
+  ResultsBuilder(db::Connection& con, const CampaignSpec& spec)
+      : con_(con), spec_(spec), t_sim_(spec.duration - spec.transient), refs_(read_references(con)) {}
+
+  void run(db::CampaignStore& store) {
+    const auto conditions = read_conditions(con_);
+    double covered = 0;
+    for (const auto& c : conditions) covered += c.probability;
+    skipped_ = covered > 1.0 - 1e-12 ? 0.0 : 1.0 - covered;  // rounding of the sum
+    StatisticsReader statistics(con_);
+    PeaksReader peaks(con_);
+    for (const auto& c : conditions) {
+      const auto stats = statistics.read(c.id);  // one condition at a time
+      condition_results(c, stats);
+      long_term_condition(c, stats, peaks);
+      events_condition(c, stats);
+      operability_condition(c, stats);
+    }
+    long_term_finish();
+    events_finish();
+    operability_finish(conditions);
+    store.replace_tables({per_condition_, lt_, curves_, cells_, limits_, summary_});
+  }
+
+ private:
+  void condition_results(const ConditionData& c, const ConditionStatistics& stats) {
+    auto& t = per_condition_;
+    for (std::size_t k = 0; k < spec_.criteria.size(); ++k) {
+      const auto& criterion = spec_.criteria[k];
+      if (!criterion.is_event()) continue;
+      const auto [p, se] = event_probability(stats, criterion, k);
+      if (std::isnan(p)) continue;
+      const auto name = event_response_name(criterion, k);
+      const auto& events = stats.at(name);
+      const auto n = static_cast<std::int64_t>(events.size());
+      t.rows.push_back({c.id, name, std::string("probability"), p, se, n});
+      // Events per hour: the mean over realizations of events / T, with its standard error.
+      std::vector<double> per_hour;
+      for (const auto e : events.upcrossings) per_hour.push_back(3600.0 * double(e) / t_sim_);
+      t.rows.push_back({c.id, name, std::string("events_per_hour"), mean_of(per_hour), standard_error(per_hour), n});
+      const auto ref = refs_.find({c.id, criterion.output});
+      if (ref != refs_.end()) {
+        const double ps = spectral_event_probability(criterion, ref->second.m0, ref->second.m2);
+        t.rows.push_back({c.id, name, std::string("spectral_probability"), ps, std::nan(""), n});
+        t.rows.push_back(
+            {c.id, name, std::string("spectral_events_per_hour"), 3600.0 * ref->second.nu0 * ps, std::nan(""), n});
+      }
+    }
+    for (const auto& [name, s] : stats) {
+      if (is_event_row(name)) continue;
+      std::vector<double> absmax, rates;
+      for (std::size_t j = 0; j < s.size(); ++j) {
+        rates.push_back(double(s.upcrossings[j]) / t_sim_);
+        absmax.push_back(std::max(std::abs(s.max[j]), std::abs(s.min[j])));
+      }
+      const auto n = static_cast<std::int64_t>(s.size());
+      const auto add = [&](const std::string& q, double v, double se) { t.rows.push_back({c.id, name, q, v, se, n}); };
+      add("mean_max", mean_of(s.max), standard_error(s.max));
+      add("mean_abs_max", mean_of(absmax), standard_error(absmax));
+      add("rms", mean_of(s.std_dev), standard_error(s.std_dev));
+      add("upcrossing_rate", mean_of(rates), standard_error(rates));
+      add("damage", mean_of(s.damage), standard_error(s.damage));
+      const auto ref = refs_.find({c.id, name});
+      if (ref != refs_.end()) {
+        const double expected = rice_expected_maximum(ref->second, t_sim_);
+        if (std::isfinite(expected)) add("spectral_expected_max", expected, std::nan(""));
+      }
+      if (s.size() < 3) continue;  // a fit needs three maxima at least
+      for (const auto& fit_name : spec_.fits) {
+        if (fit_name == "gpd") continue;  // of the peaks, in long_term_condition
+        try {
+          const auto fit = fit_name == "gev" ? kernels::fit_gev(s.max) : kernels::fit_gumbel(s.max);
+          const auto se = fit.standard_errors();
+          const auto names = kernels::parameter_names(fit.model);
+          for (std::size_t i = 0; i < names.size(); ++i) add(fit_name + "_" + names[i], fit.params[i], se[i]);
+          // The level exceeded once in target_duration: the 1/(T_target/T_sim) block-maximum level when the
+          // target is longer than one record, else the median of the record maximum.
+          const double blocks = std::max(2.0, spec_.target_duration / t_sim_);
+          add(fit_name + "_level_target", kernels::exceedance_level(fit, fit.params, blocks), std::nan(""));
+        } catch (const Error&) {
+          // a degenerate sample (e.g. constant maxima): no fit
+        }
+      }
+    }
+  }
+
+  bool is_fatigue(const std::string& name) const {
+    return std::any_of(spec_.fatigue.begin(), spec_.fatigue.end(), [&](const auto& f) { return f.output == name; });
+  }
+
+  void long_term_condition(const ConditionData& c, const ConditionStatistics& stats, PeaksReader& reader) {
+    const bool pot = std::find(spec_.fits.begin(), spec_.fits.end(), "gpd") != spec_.fits.end();
+    const auto model = spec_.peak_model == "rayleigh" ? kernels::PeakModel::rayleigh : kernels::PeakModel::weibull;
+    for (const auto& [name, s] : stats) {
+      if (is_event_row(name)) continue;
+      auto it = long_term_.find(name);
+      if (it == long_term_.end()) {
+        names_.push_back(name);
+        it = long_term_
+                 .emplace(name, ResponseLongTerm{results::LongTermAccumulator(model, static_cast<int>(spec_.bootstrap),
+                                                                              spec_.seed, t_sim_, is_fatigue(name)),
+                                                 {},
+                                                 {},
+                                                 {},
+                                                 {},
+                                                 0,
+                                                 0})
+                 .first;
+      }
+      auto& r = it->second;
+      for (const double m : s.max) r.top = std::max(r.top, m);
+      const auto peaks = reader.read(c.id, name);  // one condition and response at a time
+      if (pot && s.size() >= 1) {
+        const auto n = static_cast<std::int64_t>(s.size());
+        pot_results(peaks, spec_.pot_quantile, t_sim_, spec_.target_duration, [&](const char* q, double v, double se) {
+          per_condition_.rows.push_back({c.id, name, std::string(q), v, se, n});
+        });
+      }
+      if (peaks.values.size() < 3) continue;
+      r.used += c.probability;
+      r.peaks.add(c.probability, peaks, s.damage);
+      const auto ref = refs_.find({c.id, name});
+      if (ref != refs_.end() && ref->second.m0 > 0) {
+        const double m0 = ref->second.m0;
+        r.spectral.push_back(
+            {c.probability, ref->second.nu0, [m0](double x) { return x <= 0 ? 1.0 : std::exp(-x * x / (2 * m0)); }});
+        r.p.push_back(c.probability), r.d_nb.push_back(ref->second.damage_nb),
+            r.d_dirlik.push_back(ref->second.damage_dirlik);
+      }
+    }
+  }
+
+  void long_term_finish() {
+    for (const auto& name : names_) {
+      auto& r = long_term_.at(name);
+      if (r.peaks.conditions() == 0) continue;
+      const double skip = std::max(0.0, skipped_ + (1.0 - skipped_) - r.used);
+      const auto add = [&](const std::string& q, double arg, const kernels::BootstrapEstimate& e) {
+        lt_.rows.push_back({name, q, arg, e.estimate, e.standard_error, e.lo, e.hi, skip});
+      };
+      const auto add_value = [&](const std::string& q, double arg, double v) {
+        lt_.rows.push_back({name, q, arg, v, std::nan(""), std::nan(""), std::nan(""), skip});
+      };
+      try {
+        if (!r.peaks.has_distribution()) throw NumericalError("no peak fit");
+        const auto distribution = r.peaks.distribution();
+        const double rate = distribution.mean_rate();
+        add_value("mean_peak_rate", 0, rate);
+        if (!r.peaks.has_bootstrap()) throw NumericalError("no bootstrap fit");
+        // One bootstrap for every level: the levels at a probability per peak are return levels for the
+        // period 1/(q ν̄) of the original distribution.
+        std::vector<double> periods;
+        for (const double q : spec_.probability_levels) periods.push_back(1.0 / (q * rate * kernels::kSecondsPerYear));
+        periods.insert(periods.end(), spec_.return_periods.begin(), spec_.return_periods.end());
+        const auto levels = r.peaks.return_levels(periods);
+        for (std::size_t i = 0; i < spec_.probability_levels.size(); ++i)
+          add("level_at_probability", spec_.probability_levels[i], levels[i]);
+        for (std::size_t i = 0; i < spec_.return_periods.size(); ++i)
+          add("return_level", spec_.return_periods[i], levels[spec_.probability_levels.size() + i]);
+        const double hi = std::max(r.top, spec_.probability_levels.empty()
+                                              ? r.top
+                                              : distribution.level_at_probability(*std::min_element(
+                                                    spec_.probability_levels.begin(), spec_.probability_levels.end())));
+        for (int k = 1; k <= 40; ++k) {
+          const double x = hi * k / 40.0;
+          curves_.rows.push_back({name, x, distribution.exceedance(x), std::string("monte_carlo")});
+        }
+        if (!r.spectral.empty()) {
+          const kernels::LongTermDistribution reference(r.spectral);
+          for (const double q : spec_.probability_levels)
+            add_value("spectral_level_at_probability", q, reference.level_at_probability(q));
+          for (int k = 1; k <= 40; ++k) {
+            const double x = hi * k / 40.0;
+            curves_.rows.push_back({name, x, reference.exceedance(x), std::string("spectral")});
+          }
+        }
+      } catch (const Error&) {
+        // too few or degenerate peaks for the peak model: no long-term distribution of this response
+      }
+      if (is_fatigue(name)) {
+        const double life = spec_.life_years * kernels::kSecondsPerYear;
+        add("lifetime_damage", spec_.life_years, r.peaks.lifetime_damage(life));
+        if (!r.p.empty()) {
+          add_value("spectral_lifetime_damage_narrow_band", spec_.life_years,
+                    kernels::lifetime_damage(r.p, r.d_nb, t_sim_, life));
+          add_value("spectral_lifetime_damage_dirlik", spec_.life_years,
+                    kernels::lifetime_damage(r.p, r.d_dirlik, t_sim_, life));
+        }
+      }
+    }
+  }
+
+  void events_condition(const ConditionData& c, const ConditionStatistics& stats) {
+    for (std::size_t k = 0; k < spec_.criteria.size(); ++k) {
+      const auto& criterion = spec_.criteria[k];
+      if (!criterion.is_event()) continue;
+      const auto name = event_response_name(criterion, k);
+      const auto events = stats.find(name);
+      const auto output = stats.find(criterion.output);
+      if (events == stats.end() || output == stats.end() || events->second.size() == 0) continue;
+      auto it = events_.find(k);
+      if (it == events_.end())
+        it = events_.emplace(k, results::EventAccumulator(static_cast<int>(spec_.bootstrap), spec_.seed, t_sim_)).first;
+      const auto ref = refs_.find({c.id, criterion.output});
+      double rate = 0, cycles = 0;
+      if (ref != refs_.end()) {
+        cycles = ref->second.nu0;
+        rate = cycles * spectral_event_probability(criterion, ref->second.m0, ref->second.m2);
+      }
+      it->second.add(c.probability, events->second.upcrossings, output->second.upcrossings, rate, cycles);
+    }
+  }
+
+  // Slamming and green water long term (docs/campaigns.md): rows of long_term_results named by the criterion.
+  void events_finish() {
+    for (const auto& [k, accumulator] : events_) {
+      const auto name = event_response_name(spec_.criteria[k], k);
+      const auto r = accumulator.result();
+      const double skip = std::max(0.0, 1.0 - r.weight);
+      const auto add = [&](const std::string& q, const kernels::BootstrapEstimate& e) {
+        lt_.rows.push_back({name, q, 0.0, e.estimate, e.standard_error, e.lo, e.hi, skip});
+      };
+      const auto add_value = [&](const std::string& q, double v) {
+        lt_.rows.push_back({name, q, 0.0, v, std::nan(""), std::nan(""), std::nan(""), skip});
+      };
+      add("events_per_hour", r.events_per_hour);
+      add("probability_per_cycle", r.probability);
+      add_value("spectral_events_per_hour", r.spectral_events_per_hour);
+      add_value("spectral_probability_per_cycle", r.spectral_probability);
+    }
+  }
+
+  void operability_condition(const ConditionData& c, const ConditionStatistics& stats) {
+    if (spec_.criteria.empty() || c.realizations == 0) return;
+    double w = 0;  // the largest value/limit
+    for (std::size_t i = 0; i < spec_.criteria.size(); ++i) {
+      const auto& k = spec_.criteria[i];
+      if (k.is_event()) {
+        const double p = event_probability(stats, k, i).first;
+        if (!std::isnan(p)) w = std::max(w, p / k.limit);
+        continue;
+      }
+      const auto it = stats.find(k.output);
+      if (it != stats.end()) w = std::max(w, criterion_value(it->second, k.statistic) / k.limit);
+    }
+    worst_[c.id] = w;
+    cells_.rows.push_back({c.id, std::int64_t(w <= 1.0), w});
+  }
+
+  void operability_finish(const std::vector<ConditionData>& conditions) {
+    if (spec_.criteria.empty()) return;
+    std::map<std::pair<double, double>, std::pair<double, double>> totals;  // (heading, speed) → (operable p, p)
+    std::map<std::tuple<double, double, std::int64_t>, std::vector<const ConditionData*>> columns;
+    std::map<std::int64_t, double> column_period;
+    for (const auto& c : conditions) {
+      if (!worst_.count(c.id)) continue;
+      auto& t = totals[{c.heading, c.speed}];
+      t.second += c.probability;
+      if (worst_[c.id] <= 1.0) t.first += c.probability;
+      if (c.period_index >= 0) {
+        columns[{c.heading, c.speed, c.period_index}].push_back(&c);
+        column_period[c.period_index] = spec_.scatter.empty() ? c.tz : (c.tz > 0 ? c.tz : c.tp);
+      }
+    }
+    for (const auto& [key, t] : totals) {
+      const double percent =
+          t.second > 0 ? std::min(100.0, 100.0 * t.first / t.second) : 0.0;  // rounding can exceed 100
+      summary_.rows.push_back({key.first, key.second, percent, t.second, skipped_});
+    }
+    for (auto& [key, list] : columns) {
+      std::sort(list.begin(), list.end(), [](const ConditionData* a, const ConditionData* b) { return a->hs < b->hs; });
+      // The worst ratio grows about linearly with Hs in a linear model: interpolate it to 1 between the last
+      // operable cell (or Hs = 0, ratio 0) and the first that is not.
+      double hs_ok = 0, ratio_ok = 0, limit = list.back()->hs;
+      bool bounded = false;
+      for (const auto* c : list) {
+        const double r = worst_[c->id];
+        if (r > 1.0) {
+          limit = hs_ok + (1.0 - ratio_ok) / (r - ratio_ok) * (c->hs - hs_ok);
+          bounded = true;
+          break;
+        }
+        hs_ok = c->hs, ratio_ok = r;
+      }
+      const double period = list.front()->period_index >= 0 ? column_period[std::get<2>(key)] : 0.0;
+      limits_.rows.push_back({std::get<0>(key), std::get<1>(key), period, limit, std::int64_t(bounded)});
+    }
+  }
+
+  db::Connection& con_;
+  const CampaignSpec& spec_;
+  double t_sim_;
+  References refs_;
+  double skipped_ = 0;
+  std::vector<std::string> names_;  // responses in order of first appearance
+  std::map<std::string, ResponseLongTerm> long_term_;
+  std::map<std::size_t, results::EventAccumulator> events_;  // per event criterion
+  std::map<std::int64_t, double> worst_;                     // condition → largest value/limit
+  db::TableRows per_condition_{
+      "condition_results", {"condition_id", "response", "quantity", "value", "standard_error", "realizations"}, {}};
+  db::TableRows lt_{"long_term_results",
+                    {"response", "quantity", "argument", "value", "standard_error", "lo", "hi", "skipped_probability"},
+                    {}};
+  db::TableRows curves_{"long_term_curves", {"response", "level", "exceedance", "source"}, {}};
+  db::TableRows cells_{"operability_cells", {"condition_id", "operable", "worst_ratio"}, {}};
+  db::TableRows limits_{"operability_limits", {"heading_deg", "speed_mps", "period", "limiting_hs", "bounded"}, {}};
+  db::TableRows summary_{"operability_summary",
+                         {"heading_deg", "speed_mps", "percent_operable", "probability_cells", "skipped_probability"},
+                         {}};
+};
+
+}  // namespace
+
+void compute_results(db::CampaignStore& store, const CampaignSpec& spec) {
+  // The step reads each table once in key order: a page cache of 512 KiB (SQLite's default is 2000 KiB per
+  // connection) serves it, and bounds what the step's own connection holds; restored afterwards.
+  auto& con = store.connection();
+  struct CacheSize {
+    db::Connection& con;
+    std::int64_t previous;
+    ~CacheSize() {
+      try {
+        con.exec("PRAGMA cache_size = " + std::to_string(previous));
+      } catch (const Error&) {
+        // a failed PRAGMA leaves the smaller cache: only slower
+      }
+    }
+  } cache{con, con.scalar_int("PRAGMA cache_size").value_or(-2000)};
+  con.exec("PRAGMA cache_size = -512");
+  ResultsBuilder(con, spec).run(store);
+}
+
+}  // namespace seaway::engine
