@@ -35,16 +35,19 @@ install_packages() {
   $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
+# configure_and_build [TARGET] [CMAKE OPTIONS...]: configure, then build TARGET ("all" for everything).
 configure_and_build() {
-  local extra=("$@")
-  cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "${extra[@]}"
-  cmake --build "$build_dir" -j "$jobs"
+  local target=$1
+  shift
+  cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "$@"
+  cmake --build "$build_dir" -j "$jobs" --target "$target"
 }
 
 case "${1:-run}" in
   run)
     install_packages
-    configure_and_build
+    # Only the executable: the main job needs neither the tests nor the benchmarks.
+    configure_and_build seaway
     # The default campaign (examples/merchant_campaign_reduced.toml): a rerun resumes the same database, so
     # it prints the same summary; delete the database (or pass --force-new) to run it again from scratch.
     "$build_dir/cli/seaway" run "$root/examples/merchant_campaign_reduced.toml" --db "$build_dir/default_campaign.db"
@@ -54,15 +57,15 @@ case "${1:-run}" in
     if [ "${SEAWAY_SANITIZE:-0}" = 1 ]; then
       build_dir=${SEAWAY_BUILD_DIR:-$root/build-asan}
       # No -Werror here: GCC 12 emits false maybe-uninitialized warnings under ASan instrumentation.
-      configure_and_build -DSEAWAY_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+      configure_and_build all -DSEAWAY_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
     else
-      configure_and_build -DSEAWAY_WERROR=ON
+      configure_and_build all -DSEAWAY_WERROR=ON
     fi
     ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" --timeout 900
     ;;
   build)
     install_packages
-    configure_and_build
+    configure_and_build all
     ;;
   *)
     echo "usage: $0 [run|test|build]" >&2
