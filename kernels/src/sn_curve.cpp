@@ -14,7 +14,7 @@ namespace {
 
 // DNV-RP-C203, Fatigue design of offshore steel structures, edition April 2016: Table 2-1 (in air),
 // Table 2-2 (seawater with cathodic protection), Table 2-4 (free corrosion). Same values and order as
-// ../shared/reference/dnv_rp_c203_sn_curves.csv (checked by tests/unit/test_sn_curve.cpp).
+// tests/data/reference/dnv_rp_c203_sn_curves.csv (checked by tests/unit/test_sn_curve.cpp).
 constexpr std::array<DnvSnRow, 42> kDnvTable = {{
     {"in_air", "B1", 4.0, 15.117, 5.0, 17.146, 1e7, 106.97}, {"in_air", "B2", 4.0, 14.885, 5.0, 16.856, 1e7, 93.59},
     {"in_air", "C", 3.0, 12.592, 5.0, 16.320, 1e7, 73.10},   {"in_air", "C1", 3.0, 12.449, 5.0, 16.081, 1e7, 65.50},

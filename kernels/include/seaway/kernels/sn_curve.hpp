@@ -2,7 +2,7 @@
 /// \file
 /// S-N curves log10 N = log10 a_j − m_j log10 S, S the stress range [MPa], with one or more slopes.
 /// The DNV-RP-C203 (April 2016) curves of Tables 2-1 (in air), 2-2 (seawater with cathodic protection) and
-/// 2-4 (free corrosion) are embedded (the values of ../shared/reference/dnv_rp_c203_sn_curves.csv).
+/// 2-4 (free corrosion) are embedded (the values of tests/data/reference/dnv_rp_c203_sn_curves.csv).
 ///
 /// Knee anchoring: the published log a values of the two branches are rounded, so the branches miss each other
 /// at the knee by up to 0.006 in log10 N. Every branch keeps its published intercept; the switch between branch j
