@@ -48,9 +48,12 @@ Statement& Statement::bind(int index, const std::string& text) {
 }
 
 Statement& Statement::bind(int index, const std::vector<unsigned char>& blob) {
-  if (sqlite3_bind_blob(stmt_, index, blob.data(), static_cast<int>(blob.size()), SQLITE_TRANSIENT) != SQLITE_OK) {
-    fail(db_, path_, "bind");
-  }
+  // An empty vector's data() may be null, and sqlite3_bind_blob binds a null pointer as SQL NULL: an empty blob
+  // is bound as a zero-length blob instead (e.g. the peaks of a response that never crosses zero).
+  const int rc = blob.empty() ? sqlite3_bind_zeroblob(stmt_, index, 0)
+                              : sqlite3_bind_blob(stmt_, index, blob.data(), static_cast<int>(blob.size()),
+                                                  SQLITE_TRANSIENT);
+  if (rc != SQLITE_OK) fail(db_, path_, "bind");
   return *this;
 }
 

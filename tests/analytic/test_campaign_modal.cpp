@@ -193,4 +193,30 @@ TEST(CampaignModal, SlammingAndGreenWaterProbabilitiesMatchTheGaussianClosedForm
             18);
 }
 
+// Issue 14, defect 9: the hull is symmetric port–starboard, so in a long-crested head sea (180°) nothing
+// excites roll at any order and the nonlinear model's roll stays at round-off (symmetry, not a tolerance of the
+// model): it never completes a zero up-crossing period, so it has no peaks. That is a result (a done
+// realization, zero up-crossings, an empty peak list stored as a zero-length blob), not a storage error; heave
+// next to it has its peaks.
+TEST(CampaignModal, NonlinearHeadSeaRollWithoutZeroCrossingsIsAResultWithNoPeaks) {
+  auto text = merchant_campaign("[[seas.states]]\nhs = 2.0\ntp = 8.0\n", "[180]", 200, 1, "[\"heave\", \"roll\"]", "");
+  text.replace(text.find("linear = true"), 13, "linear = false");
+  const auto file = seaway::test::write_temp_file("merchant_head_roll.toml", text);
+  const auto db = temp_db("merchant_head_roll");
+  const auto run = run_cli("run " + file + " --db " + db + " --threads 2 --quiet");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(sql_int(db, "SELECT count(*) FROM realizations WHERE status = 'done'"), 1);
+  seaway::db::Connection con(db, seaway::db::OpenMode::read_only);
+  auto roll = con.prepare("SELECT max(abs(max), abs(min)), upcrossings FROM realization_statistics WHERE response = 'roll'");
+  ASSERT_TRUE(roll.step());
+  EXPECT_LT(roll.column_double(0), 1e-9);  // [rad]: round-off, against heave amplitudes of order 1 m
+  EXPECT_LE(roll.column_int(1), 1);        // at most one crossing of round-off noise: no complete period
+  EXPECT_EQ(sql_int(db, "SELECT length(peaks) FROM realization_peaks WHERE response = 'roll' AND peaks IS NOT NULL"), 0);
+  // Heave in Tp = 8 s over 170 s of record: about 20 peaks (Tz ≈ 0.78 Tp for JONSWAP γ = 3.3).
+  EXPECT_GT(sql_int(db, "SELECT length(peaks) / 8 FROM realization_peaks WHERE response = 'heave'"), 10);
+  // The report of the campaign prints (the results step takes a response without peaks).
+  const auto report = run_cli("report " + db + " --format csv");
+  EXPECT_EQ(report.exit_code, 0) << report.output;
+}
+
 }  // namespace

@@ -123,6 +123,30 @@ TEST_F(DbTest, FailedRealizationIsARowWithItsReason) {
   EXPECT_EQ(store.read({0, 1})->failure_reason, "roll angle diverged at t = 412.5 s");
 }
 
+// Issue 14, defect 9: a response that never crosses zero (roll in a long-crested head sea) has no peaks, and a
+// saved series may be empty; both are results, stored as zero-length blobs (not NULL, which the schema refuses)
+// and read back empty, next to a response that has peaks.
+TEST_F(DbTest, EmptyPeaksAndSeriesAreStoredAsEmptyNotAsAStorageError) {
+  CampaignStore store(path(), campaign(), OpenPolicy::resume);
+  store.add_conditions(conditions(1, 1));
+  auto r = record(0, 0);
+  r.statistics[1].upcrossings = 0;  // vbm_mid: no zero up-crossing, so no peak
+  r.peaks = {{"heave", {0.5, 1.25}}, {"vbm_mid", {}}};
+  r.series = {{"vbm_mid", 0.05, {}}};
+  ASSERT_NO_THROW(store.write({r}));
+  EXPECT_EQ(store.count(RealizationStatus::done), 1);
+  const auto back = store.read({0, 0});
+  ASSERT_TRUE(back);
+  ASSERT_EQ(back->peaks.size(), 2u);
+  EXPECT_EQ(back->peaks[0].peaks, (std::vector<double>{0.5, 1.25}));
+  EXPECT_EQ(back->peaks[1].response, "vbm_mid");
+  EXPECT_TRUE(back->peaks[1].peaks.empty());
+  ASSERT_EQ(back->series.size(), 1u);
+  EXPECT_TRUE(back->series[0].samples.empty());
+  Connection check(path(), OpenMode::read_only);
+  EXPECT_EQ(*check.scalar_int("SELECT length(peaks) FROM realization_peaks WHERE response = 'vbm_mid'"), 0);
+}
+
 TEST_F(DbTest, WriterThreadCommitsEverythingInBatches) {
   auto store = std::make_unique<CampaignStore>(path(), campaign(), OpenPolicy::resume);
   store->add_conditions(conditions(10, 100));

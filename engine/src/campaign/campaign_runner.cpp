@@ -176,6 +176,7 @@ db::RealizationRecord CampaignModels::simulate(const db::TaskKey& key, Simulator
     record.statistics.clear();
     record.histogram.clear();
     record.series.clear();
+    record.peaks.clear();
     record.failure_reason = std::string("error: ") + error.what();
   }
   record.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

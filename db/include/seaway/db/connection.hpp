@@ -33,6 +33,7 @@ class Statement {
   Statement& bind(int index, double value);
   Statement& bind(int index, std::int64_t value);
   Statement& bind(int index, const std::string& text);
+  /// Binds a blob; an empty one is a zero-length blob, never NULL.
   Statement& bind(int index, const std::vector<unsigned char>& blob);
   Statement& bind_null(int index);
   /// Steps once: true while a row is available, false when done. Throws StorageError on error.
