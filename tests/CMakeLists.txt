@@ -14,6 +14,11 @@ function(seaway_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# The architecture rules of docs/architecture.md (modules, layers, the vessel reader, SQL only in db/).
+add_test(NAME structure.layers COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
+         ${PROJECT_SOURCE_DIR}/tests/structure/check_structure.cmake)
+set_tests_properties(structure.layers PROPERTIES LABELS unit)
+
 add_subdirectory(unit)
 add_subdirectory(analytic)
 add_subdirectory(invalid_input)

@@ -1,6 +1,6 @@
 #pragma once
-// Helpers of the campaign commands (check, run, merge, report): opening an existing campaign database and
-// printing its result tables as text, CSV or JSON (docs/campaigns.md "Report").
+// Helpers of the campaign commands (check, run, merge, report): the spec stored in a campaign database and its
+// report tables printed as text, CSV or JSON (docs/campaigns.md "Report").
 #include <ostream>
 #include <string>
 
@@ -8,9 +8,6 @@
 #include "seaway/engine/campaign/campaign.hpp"
 
 namespace seaway::cli {
-
-/// The campaign row of an existing database; StorageError when it is missing or not a campaign database.
-[[nodiscard]] db::CampaignRow stored_campaign(const std::string& path);
 
 /// The campaign spec stored in a database (its input text re-parsed; files are not read).
 [[nodiscard]] engine::CampaignSpec stored_spec(const db::CampaignRow& row, const std::string& path);

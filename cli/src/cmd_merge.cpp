@@ -17,7 +17,7 @@ struct MergeArgs {
 };
 
 void run_merge(const MergeArgs& args, Context& ctx) {
-  const auto first = stored_campaign(args.inputs.front());
+  const auto first = db::stored_campaign(args.inputs.front());
   for (const auto& path : args.inputs) {
     if (std::filesystem::exists(args.output) && std::filesystem::equivalent(path, args.output)) {
       throw InputError({}, "-o", args.output, "the output is one of the inputs", "a new database path");

@@ -16,7 +16,7 @@ struct ReportArgs {
 
 void run_report(const ReportArgs& args, Context& ctx) {
   check_format(args.format, {"text", "csv", "json"});
-  const auto row = stored_campaign(args.db);
+  const auto row = db::stored_campaign(args.db);
   db::CampaignStore store(args.db, row, db::OpenPolicy::resume);
   engine::compute_results(store, stored_spec(row, args.db));
   print_report(store, ctx.out, args.format, args.out);

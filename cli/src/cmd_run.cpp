@@ -47,7 +47,7 @@ void run_run(const RunArgs& args, Context& ctx) {
   options.shard_index = index, options.shard_count = count;
   if (!args.only.empty()) {
     const auto [c, r] = parse_pair(args.only, "--only", ':', "COND:REAL");
-    options.only = db::TaskKey{c, r};
+    options.only = engine::RealizationKey{c, r};
   }
   if (args.progress != "tty" && args.progress != "json") {
     throw InputError({}, "--progress", args.progress, "unknown progress format", "tty, json");
@@ -64,7 +64,7 @@ void run_run(const RunArgs& args, Context& ctx) {
   ctx.out << "seaway run: " << summary.ran << " realizations run in " << shortest(std::round(summary.seconds * 10) / 10)
           << " s; database " << options.db_path << ": " << summary.done << " done, " << summary.failed << " failed, "
           << summary.total - summary.done - summary.failed << " pending of " << summary.total << "\n";
-  db::CampaignStore store(options.db_path, stored_campaign(options.db_path), db::OpenPolicy::resume);
+  db::CampaignStore store(options.db_path, db::stored_campaign(options.db_path), db::OpenPolicy::resume);
   print_report(store, ctx.out, "text", "");
 }
 

@@ -1,8 +1,8 @@
 #include "seaway/db/campaign_store.hpp"
 
-#include <cstring>
 #include <filesystem>
 
+#include "blob.hpp"
 #include "schema.hpp"
 #include "seaway/kernels/error.hpp"
 
@@ -43,12 +43,6 @@ int schema_version_of(Connection& connection) {
   return statement.step() ? std::stoi(statement.column_text(0)) : 0;
 }
 
-std::vector<unsigned char> to_blob(const std::vector<double>& values) {
-  std::vector<unsigned char> blob(values.size() * sizeof(double));
-  if (!values.empty()) std::memcpy(blob.data(), values.data(), blob.size());
-  return blob;
-}
-
 void bind_value(Statement& statement, int index, const Value& value) {
   if (const auto* i = std::get_if<std::int64_t>(&value))
     statement.bind(index, *i);
@@ -62,6 +56,14 @@ RealizationStatus parse_status(const std::string& text) {
   if (text == "done") return RealizationStatus::done;
   if (text == "failed") return RealizationStatus::failed;
   return RealizationStatus::pending;
+}
+
+CampaignRow read_campaign_row(Connection& connection) {
+  auto statement =
+      connection.prepare("SELECT name, input_text, input_hash, code_version, seed FROM campaign WHERE id = 1");
+  if (!statement.step()) throw StorageError(connection.path() + ": the database has no campaign row");
+  return {statement.column_text(0), statement.column_text(1), statement.column_text(2), statement.column_text(3),
+          static_cast<std::uint64_t>(statement.column_int(4))};
 }
 
 void delete_results(Connection& connection, const RealizationRecord& record) {
@@ -187,12 +189,12 @@ void CampaignStore::write(const std::vector<RealizationRecord>& batch) {
     }
     for (const auto& p : record.peaks) {
       peaks.bind(1, record.condition_id).bind(2, record.realization_index).bind(3, p.response);
-      peaks.bind(4, to_blob(p.peaks)).step();
+      peaks.bind(4, detail::to_blob(p.peaks)).step();
       peaks.reset();
     }
     for (const auto& x : record.series) {
       series.bind(1, record.condition_id).bind(2, record.realization_index).bind(3, x.response).bind(4, x.dt);
-      series.bind(5, to_blob(x.samples)).step();
+      series.bind(5, detail::to_blob(x.samples)).step();
       series.reset();
     }
     for (const auto& h : record.histogram) {
@@ -235,12 +237,17 @@ std::vector<HydroCacheRow> read_hydro_cache(const std::string& path) {
   return out;
 }
 
+CampaignRow stored_campaign(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw StorageError(path + ": no such database");
+  Connection connection(path, OpenMode::read_only);
+  const auto tables =
+      connection.scalar_int("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'campaign'");
+  if (!tables || *tables == 0) throw StorageError(path + ": not a seaway campaign database");
+  return read_campaign_row(connection);
+}
+
 CampaignRow CampaignStore::campaign() const {
-  auto statement =
-      connection_->prepare("SELECT name, input_text, input_hash, code_version, seed FROM campaign WHERE id = 1");
-  if (!statement.step()) throw StorageError(path() + ": the database has no campaign row");
-  return {statement.column_text(0), statement.column_text(1), statement.column_text(2), statement.column_text(3),
-          static_cast<std::uint64_t>(statement.column_int(4))};
+  return read_campaign_row(*connection_);
 }
 
 std::int64_t CampaignStore::count(RealizationStatus status) const {
@@ -277,21 +284,14 @@ std::optional<RealizationRecord> CampaignStore::read(const TaskKey& key) const {
       "ORDER BY response");
   peaks.bind(1, key.condition_id).bind(2, key.realization_index);
   while (peaks.step()) {
-    const auto blob = peaks.column_blob(1);
-    PeakRow row{peaks.column_text(0), std::vector<double>(blob.size() / sizeof(double))};
-    if (!blob.empty()) std::memcpy(row.peaks.data(), blob.data(), row.peaks.size() * sizeof(double));
-    record.peaks.push_back(std::move(row));
+    record.peaks.push_back({peaks.column_text(0), detail::from_blob(peaks.column_blob(1))});
   }
   auto series = connection_->prepare(
       "SELECT response, dt, samples FROM saved_series WHERE condition_id = ?1 AND realization_index = ?2 "
       "ORDER BY response");
   series.bind(1, key.condition_id).bind(2, key.realization_index);
   while (series.step()) {
-    SeriesRow row{series.column_text(0), series.column_double(1), {}};
-    const auto blob = series.column_blob(2);
-    row.samples.resize(blob.size() / sizeof(double));
-    if (!blob.empty()) std::memcpy(row.samples.data(), blob.data(), row.samples.size() * sizeof(double));
-    record.series.push_back(std::move(row));
+    record.series.push_back({series.column_text(0), series.column_double(1), detail::from_blob(series.column_blob(2))});
   }
   auto cells = connection_->prepare(
       "SELECT response, range_bin, mean_bin, range_lo, range_hi, mean_lo, mean_hi, count FROM rainflow_histograms "

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "campaign_internal.hpp"
-#include "seaway/engine/campaign/hydro_cache.hpp"
+#include "hydro_cache.hpp"
 #include "seaway/engine/modal/modal_sections_cache.hpp"
 #include "seaway/kernels/spectral_fatigue.hpp"
 

@@ -7,13 +7,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <map>
 #include <numbers>
 #include <numeric>
 #include <tuple>
 
 #include "campaign_long_term.hpp"
+#include "seaway/db/results_reader.hpp"
 #include "seaway/kernels/extreme_value_fits.hpp"
 #include "seaway/kernels/extreme_value_inference.hpp"
 #include "seaway/kernels/long_term.hpp"
@@ -89,83 +89,44 @@ double criterion_value(const Samples& s, const std::string& statistic) {
   return mean_of(v);
 }
 
-std::vector<ConditionData> read_conditions(db::Connection& con) {
+ConditionData condition_data(const db::ConditionSummaryRow& row) {
+  ConditionData c;
+  c.id = row.condition_id, c.hs = row.hs, c.tz = row.tz, c.tp = row.tp;
+  c.heading = row.heading_deg, c.speed = row.speed_mps, c.probability = row.probability;
+  c.cell = row.cell, c.hs_index = row.hs_index, c.period_index = row.period_index;
+  c.realizations = row.done;
+  return c;
+}
+
+std::vector<ConditionData> read_conditions(db::ResultsReader& reader) {
   std::vector<ConditionData> out;
-  auto q = con.prepare(
-      "SELECT c.condition_id, hs, tz, tp, heading_deg, speed_mps, probability, coalesce(cell, -1), "
-      "coalesce(hs_index, -1), coalesce(period_index, -1) FROM conditions c LEFT JOIN condition_cells USING "
-      "(condition_id) ORDER BY c.condition_id");
-  while (q.step()) {
-    ConditionData c;
-    c.id = q.column_int(0), c.hs = q.column_double(1), c.tz = q.column_double(2), c.tp = q.column_double(3);
-    c.heading = q.column_double(4), c.speed = q.column_double(5), c.probability = q.column_double(6);
-    c.cell = q.column_int(7), c.hs_index = q.column_int(8), c.period_index = q.column_int(9);
-    out.push_back(c);
-  }
-  std::map<std::int64_t, std::size_t> index;
-  for (std::size_t i = 0; i < out.size(); ++i) index[out[i].id] = i;
-  auto counts =
-      con.prepare("SELECT condition_id, count(*) FROM realizations WHERE status = 'done' GROUP BY condition_id");
-  while (counts.step()) out[index.at(counts.column_int(0))].realizations = counts.column_int(1);
+  for (const auto& row : reader.conditions()) out.push_back(condition_data(row));
   return out;
 }
 
 // The statistics of the done realizations of one condition (not their histograms), in key order.
-class StatisticsReader {
- public:
-  explicit StatisticsReader(db::Connection& con)
-      : query_(con.prepare("SELECT s.response, s.max, s.min, s.std, s.upcrossings, s.damage FROM "
-                           "realization_statistics s JOIN realizations r USING (condition_id, realization_index) "
-                           "WHERE r.status = 'done' AND s.condition_id = ?1 ORDER BY s.realization_index, "
-                           "s.response")) {}
-  ConditionStatistics read(std::int64_t condition) {
-    ConditionStatistics out;
-    query_.reset();
-    query_.bind(1, condition);
-    while (query_.step()) {
-      auto& s = out[query_.column_text(0)];
-      s.max.push_back(query_.column_double(1)), s.min.push_back(query_.column_double(2));
-      s.std_dev.push_back(query_.column_double(3)), s.upcrossings.push_back(query_.column_int(4));
-      s.damage.push_back(query_.column_double(5));
-    }
-    return out;
+ConditionStatistics read_statistics(db::ResultsReader& reader, std::int64_t condition) {
+  ConditionStatistics out;
+  for (const auto& row : reader.done_statistics(condition)) {
+    auto& s = out[row.response];
+    s.max.push_back(row.max), s.min.push_back(row.min), s.std_dev.push_back(row.std_dev);
+    s.upcrossings.push_back(row.upcrossings), s.damage.push_back(row.damage);
   }
-
- private:
-  db::Statement query_;
-};
+  return out;
+}
 
 // The peaks of one condition and response, per done realization in key order.
-class PeaksReader {
- public:
-  explicit PeaksReader(db::Connection& con)
-      : query_(con.prepare("SELECT p.peaks FROM realization_peaks p JOIN realizations r USING (condition_id, "
-                           "realization_index) WHERE r.status = 'done' AND p.condition_id = ?1 AND p.response = ?2 "
-                           "ORDER BY p.realization_index")) {}
-  results::ConditionPeaks read(std::int64_t condition, const std::string& response) {
-    results::ConditionPeaks out;
-    query_.reset();
-    query_.bind(1, condition).bind(2, response);
-    while (query_.step()) {
-      const auto blob = query_.column_blob(0);
-      std::vector<double> values(blob.size() / sizeof(double));
-      if (!values.empty()) std::memcpy(values.data(), blob.data(), values.size() * sizeof(double));
-      out.add(values);
-    }
-    return out;
-  }
+results::ConditionPeaks read_peaks(db::ResultsReader& reader, std::int64_t condition, const std::string& response) {
+  results::ConditionPeaks out;
+  for (const auto& values : reader.done_peaks(condition, response)) out.add(values);
+  return out;
+}
 
- private:
-  db::Statement query_;
-};
-
-References read_references(db::Connection& con) {
+References read_references(db::ResultsReader& reader) {
   References out;
-  auto q = con.prepare(
-      "SELECT condition_id, response, m0, m2, m4, nu0, damage_narrow_band, damage_dirlik FROM spectral_references");
-  while (q.step()) {
-    out[{q.column_int(0), q.column_text(1)}] = {q.column_double(2), q.column_double(3), q.column_double(4),
-                                                q.column_double(5), q.column_double(6), q.column_double(7)};
+  for (const auto& row : reader.spectral_references()) {
+    out[{row.condition_id, row.response}] = {row.m0,  row.m2, row.m4, row.nu0, row.damage_narrow_band,
+                                             row.damage_dirlik};
   }
   return out;
 }
@@ -234,20 +195,18 @@ struct ResponseLongTerm {
 
 class ResultsBuilder {
  public:
-  ResultsBuilder(db::Connection& con, const CampaignSpec& spec)
-      : con_(con), spec_(spec), t_sim_(spec.duration - spec.transient), refs_(read_references(con)) {}
+  ResultsBuilder(db::ResultsReader& reader, const CampaignSpec& spec)
+      : reader_(reader), spec_(spec), t_sim_(spec.duration - spec.transient), refs_(read_references(reader)) {}
 
   void run(db::CampaignStore& store) {
-    const auto conditions = read_conditions(con_);
+    const auto conditions = read_conditions(reader_);
     double covered = 0;
     for (const auto& c : conditions) covered += c.probability;
     skipped_ = covered > 1.0 - 1e-12 ? 0.0 : 1.0 - covered;  // rounding of the sum
-    StatisticsReader statistics(con_);
-    PeaksReader peaks(con_);
     for (const auto& c : conditions) {
-      const auto stats = statistics.read(c.id);  // one condition at a time
+      const auto stats = read_statistics(reader_, c.id);  // one condition at a time
       condition_results(c, stats);
-      long_term_condition(c, stats, peaks);
+      long_term_condition(c, stats);
       events_condition(c, stats);
       operability_condition(c, stats);
     }
@@ -323,7 +282,7 @@ class ResultsBuilder {
     return std::any_of(spec_.fatigue.begin(), spec_.fatigue.end(), [&](const auto& f) { return f.output == name; });
   }
 
-  void long_term_condition(const ConditionData& c, const ConditionStatistics& stats, PeaksReader& reader) {
+  void long_term_condition(const ConditionData& c, const ConditionStatistics& stats) {
     const bool pot = std::find(spec_.fits.begin(), spec_.fits.end(), "gpd") != spec_.fits.end();
     const auto model = spec_.peak_model == "rayleigh" ? kernels::PeakModel::rayleigh : kernels::PeakModel::weibull;
     for (const auto& [name, s] : stats) {
@@ -344,7 +303,7 @@ class ResultsBuilder {
       }
       auto& r = it->second;
       for (const double m : s.max) r.top = std::max(r.top, m);
-      const auto peaks = reader.read(c.id, name);  // one condition and response at a time
+      const auto peaks = read_peaks(reader_, c.id, name);  // one condition and response at a time
       if (pot && s.size() >= 1) {
         const auto n = static_cast<std::int64_t>(s.size());
         pot_results(peaks, spec_.pot_quantile, t_sim_, spec_.target_duration, [&](const char* q, double v, double se) {
@@ -522,7 +481,7 @@ class ResultsBuilder {
     }
   }
 
-  db::Connection& con_;
+  db::ResultsReader& reader_;
   const CampaignSpec& spec_;
   double t_sim_;
   References refs_;
@@ -547,22 +506,8 @@ class ResultsBuilder {
 }  // namespace
 
 void compute_results(db::CampaignStore& store, const CampaignSpec& spec) {
-  // The step reads each table once in key order: a page cache of 512 KiB (SQLite's default is 2000 KiB per
-  // connection) serves it, and bounds what the step's own connection holds; restored afterwards.
-  auto& con = store.connection();
-  struct CacheSize {
-    db::Connection& con;
-    std::int64_t previous;
-    ~CacheSize() {
-      try {
-        con.exec("PRAGMA cache_size = " + std::to_string(previous));
-      } catch (const Error&) {
-        // a failed PRAGMA leaves the smaller cache: only slower
-      }
-    }
-  } cache{con, con.scalar_int("PRAGMA cache_size").value_or(-2000)};
-  con.exec("PRAGMA cache_size = -512");
-  ResultsBuilder(con, spec).run(store);
+  db::ResultsReader reader(store);  // a small page cache while the step reads (results_reader.hpp)
+  ResultsBuilder(reader, spec).run(store);
 }
 
 }  // namespace seaway::engine

@@ -20,9 +20,9 @@
 #include <unistd.h>
 
 #include "campaign_internal.hpp"
+#include "hydro_cache.hpp"
 #include "seaway/db/writer.hpp"
 #include "seaway/engine/campaign/campaign_results.hpp"
-#include "seaway/engine/campaign/hydro_cache.hpp"
 #include "seaway/kernels/error.hpp"
 #include "seaway/kernels/fatigue.hpp"
 #include "seaway/kernels/rainflow.hpp"
@@ -320,7 +320,7 @@ RunSummary run_campaign(const CampaignSpec& spec, const CampaignPlan& plan, cons
           "COND:REAL with 0 <= COND < " + std::to_string(plan.conditions.size()) + " and 0 <= REAL < " +
               std::to_string(spec.realizations));
     }
-    tasks.push_back(*options.only);
+    tasks.push_back({options.only->condition_id, options.only->realization_index});
   } else {
     tasks = store->pending();
   }

@@ -9,7 +9,7 @@
 #include "seaway/engine/campaign/campaign_runner.hpp"
 #include "seaway/engine/cummins/cummins_body_file.hpp"
 #include "seaway/engine/cummins/cummins_simulator.hpp"
-#include "seaway/engine/campaign/hydro_cache.hpp"
+#include "hydro_cache.hpp"
 #include "seaway/engine/modal/modal_model.hpp"
 #include "seaway/engine/modal/modal_sections_cache.hpp"
 #include "seaway/engine/vessel/vessel_file.hpp"

@@ -64,6 +64,10 @@ class CampaignStore {
   std::unique_ptr<Connection> connection_;
 };
 
+/// The campaign row of the existing database at `path` (read-only). StorageError: "<path>: no such database",
+/// "<path>: not a seaway campaign database" or "<path>: the database has no campaign row".
+[[nodiscard]] CampaignRow stored_campaign(const std::string& path);
+
 /// The schema version stored in an existing database file (0 if none).
 [[nodiscard]] int stored_schema_version(const std::string& path);
 

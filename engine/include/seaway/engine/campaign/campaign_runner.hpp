@@ -13,7 +13,6 @@
 #include <optional>
 #include <string>
 
-#include "seaway/db/campaign_store.hpp"
 #include "seaway/engine/campaign/campaign.hpp"
 #include "seaway/engine/timedomain/simulator.hpp"
 #include "seaway/kernels/log.hpp"
@@ -35,13 +34,19 @@ class HydroCache;
 /// The input hash of a campaign: FNV-1a 64 over the campaign text and the content of every file it reads.
 [[nodiscard]] std::string campaign_hash(const CampaignSpec& spec);
 
+/// One realization of a campaign: its condition (CampaignPlan::conditions index) and its index in the condition.
+struct RealizationKey {
+  std::int64_t condition_id = 0;
+  std::int64_t realization_index = 0;
+};
+
 /// How `seaway run` runs.
 struct RunOptions {
   std::string db_path;              ///< database file
   int threads = 0;                  ///< worker threads; 0 = all cores
   std::int64_t shard_index = 0;     ///< this shard, 0 ≤ index < count
   std::int64_t shard_count = 1;     ///< shards: task k (in condition-major order) belongs to k mod count
-  std::optional<db::TaskKey> only;  ///< rerun just this realization
+  std::optional<RealizationKey> only;  ///< rerun just this realization
   bool save_series = false;         ///< store the full series of every realization run
   bool force_new = false;           ///< discard an existing database of another campaign
   kernels::ProgressMode progress = kernels::ProgressMode::off;
