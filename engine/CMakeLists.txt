@@ -28,6 +28,7 @@ target_link_libraries(seaway_engine PUBLIC seaway::kernels seaway::spectra Eigen
 target_sources(seaway_engine PRIVATE
   src/cummins/cummins_simulator.cpp
   src/campaign/campaign_file.cpp
+  src/campaign/campaign_keys.cpp
   src/campaign/campaign_runner.cpp
   src/campaign/campaign_references.cpp
   src/campaign/campaign_results.cpp

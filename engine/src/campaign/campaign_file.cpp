@@ -10,6 +10,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "campaign_key_table.hpp"
 #include "seaway/engine/campaign/campaign.hpp"
 #include "seaway/kernels/error.hpp"
 #include "seaway/spectra/scatter_diagram.hpp"
@@ -20,17 +21,6 @@
 namespace seaway::engine {
 
 namespace {
-
-constexpr double inf = 1e300;
-
-CampaignKey key(std::string path, std::string type, std::string unit, std::string def, std::string description,
-                double min = -inf, bool min_inclusive = true, double max = inf, bool max_inclusive = true) {
-  return {std::move(path),        std::move(type),
-          std::move(unit),        std::move(def),
-          std::move(description), min,
-          min_inclusive,          max,
-          max_inclusive};
-}
 
 std::string text_of(const toml::node& node) {
   if (node.is_boolean()) return *node.value<bool>() ? "true" : "false";
@@ -81,19 +71,19 @@ void check_number(const Leaves& leaves, const CampaignKey& k, const std::string&
   const bool below = k.max_inclusive ? *v <= k.max : *v < k.max;
   if (!above || !below)
     throw InputError(where_of(leaves.file, node), path, format_value(*v), "out of range", k.allowed());
-  if (k.type == "integer" && std::floor(*v) != *v) {
+  if (k.type == KeyType::integer && std::floor(*v) != *v) {
     throw InputError(where_of(leaves.file, node), path, format_value(*v), "not an integer", k.allowed());
   }
 }
 
 void check_leaf(const Leaves& leaves, const CampaignKey& k, const std::string& path, const toml::node& node) {
   const auto where = where_of(leaves.file, node);
-  if (k.type == "number" || k.type == "integer") return check_number(leaves, k, path, node);
-  if (k.type == "boolean") {
+  if (k.type == KeyType::number || k.type == KeyType::integer) return check_number(leaves, k, path, node);
+  if (k.type == KeyType::boolean) {
     if (!node.is_boolean()) throw InputError(where, path, text_of(node), "not a boolean", "true, false");
     return;
   }
-  if (k.type == "string") {
+  if (k.type == KeyType::string) {
     if (!node.is_string()) throw InputError(where, path, text_of(node), "not a string", k.allowed());
     return;
   }
@@ -102,8 +92,8 @@ void check_leaf(const Leaves& leaves, const CampaignKey& k, const std::string& p
   for (std::size_t i = 0; i < array.size(); ++i) {
     const auto& element = *array.get(i);
     const std::string element_path = path + "[" + std::to_string(i) + "]";
-    if (k.type == "number list") check_number(leaves, k, element_path, element);
-    if (k.type == "string list" && !element.is_string()) {
+    if (k.type == KeyType::number_list) check_number(leaves, k, element_path, element);
+    if (k.type == KeyType::string_list && !element.is_string()) {
       throw InputError(where_of(leaves.file, element), element_path, text_of(element), "not a string", k.allowed());
     }
   }
@@ -114,7 +104,7 @@ void walk(Leaves& leaves, const toml::table& table, const std::string& prefix, c
     const std::string path = (prefix.empty() ? "" : prefix + ".") + std::string(name.str());
     const std::string key_path = (key_prefix.empty() ? "" : key_prefix + ".") + std::string(name.str());
     const auto* k = find_key(key_path);
-    if (k && k->type == "table list") {
+    if (k && k->type == KeyType::table_list) {
       const auto* array = node.as_array();
       if (!array)
         throw InputError(where_of(leaves.file, node), path, text_of(node), "not an array of tables",
@@ -150,30 +140,6 @@ struct Reader {
     const auto it = leaves.nodes.find(path);
     return it == leaves.nodes.end() ? nullptr : it->second;
   }
-  void number(const std::string& path, double& out) const {
-    if (const auto* n = node(path)) out = *n->value<double>();
-  }
-  void integer(const std::string& path, std::int64_t& out) const {
-    if (const auto* n = node(path)) out = static_cast<std::int64_t>(*n->value<double>());
-  }
-  void boolean(const std::string& path, bool& out) const {
-    if (const auto* n = node(path)) out = *n->value<bool>();
-  }
-  void string(const std::string& path, std::string& out) const {
-    if (const auto* n = node(path)) out = *n->value<std::string>();
-  }
-  void numbers(const std::string& path, std::vector<double>& out) const {
-    if (const auto* n = node(path)) {
-      out.clear();
-      for (const auto& e : *n->as_array()) out.push_back(*e.value<double>());
-    }
-  }
-  void strings(const std::string& path, std::vector<std::string>& out) const {
-    if (const auto* n = node(path)) {
-      out.clear();
-      for (const auto& e : *n->as_array()) out.push_back(*e.value<std::string>());
-    }
-  }
   [[nodiscard]] std::size_t count(const std::string& path) const {
     const auto* n = node(path);
     return n ? n->as_array()->size() : 0;
@@ -183,6 +149,44 @@ struct Reader {
     return n ? where_of(leaves.file, *n) : InputLocation{leaves.file, 0, 0};
   }
 };
+
+// The node path of a key: the key path itself, or inside the element `element` ("seas.states[2]") of an array of
+// tables for a key "seas.states[].hs".
+std::string node_path(const std::string& key_path, const std::string& element) {
+  const auto at = key_path.find("[]");
+  return at == std::string::npos ? key_path : element + key_path.substr(at + 2);
+}
+
+// Sets every field of `spec` the key table binds: its default, then the value in the file if there is one.
+template <class Spec>
+void read_fields(const Reader& r, Spec& spec, const std::string& element = "") {
+  for (const auto& row : detail::campaign_key_rows()) {
+    const auto* setter = std::get_if<detail::KeySetter<Spec>>(&row.binding);
+    if (setter == nullptr) continue;
+    if (setter->set_default) setter->set_default(spec);
+    if (const auto* node = r.node(node_path(row.key.path, element))) setter->set(spec, *node);
+  }
+}
+
+// Sets the field of key `path` to the table's default (an empty string in the file means the default).
+template <class Spec>
+void set_default(Spec& spec, const std::string& path) {
+  std::get<detail::KeySetter<Spec>>(detail::find_key_row(path)->binding).set_default(spec);
+}
+
+// The elements of the array of tables `table`, each read by the key table and then checked by `check`.
+template <class Spec, class Check>
+std::vector<Spec> read_elements(const Reader& r, const std::string& table, Check check) {
+  std::vector<Spec> out;
+  for (std::size_t i = 0; i < r.count(table); ++i) {
+    const std::string element = table + "[" + std::to_string(i) + "]";
+    Spec spec;
+    read_fields(r, spec, element);
+    check(element, spec);
+    out.push_back(std::move(spec));
+  }
+  return out;
+}
 
 void require_one_of(const std::string& value, const std::vector<std::string>& allowed, const Reader& r,
                     const std::string& path) {
@@ -204,14 +208,8 @@ void check_probabilities(const std::vector<double>& p, std::size_t n, const Read
   }
 }
 
-void read_spec(const Reader& r, CampaignSpec& s) {
-  r.string("name", s.name);
-  r.string("vessel.file", s.vessel_file);
-  r.string("vessel.wamit", s.wamit);
-  r.string("vessel.mass_file", s.mass_file);
-  r.number("vessel.rho", s.rho);
-  r.number("vessel.g", s.g);
-  r.number("vessel.ulen", s.ulen);
+// Exactly one hydrodynamic source: vessel.file, the inline vessel tables, or vessel.wamit with its mass file.
+void check_vessel_source(const Reader& r, const CampaignSpec& s) {
   if (s.vessel && !s.vessel_file.empty()) {
     throw InputError(r.where("vessel.file"), "vessel.file", "\"" + s.vessel_file + "\"",
                      "given with inline vessel tables",
@@ -229,21 +227,22 @@ void read_spec(const Reader& r, CampaignSpec& s) {
   if (!s.wamit.empty() && s.mass_file.empty()) {
     throw InputError(r.where("vessel.wamit"), "vessel.mass_file", "", "required with vessel.wamit", "a body file");
   }
-  r.string("seas.scatter", s.scatter);
-  const std::size_t states = r.count("seas.states");
-  for (std::size_t i = 0; i < states; ++i) {
-    const std::string p = "seas.states[" + std::to_string(i) + "]";
-    SeaStateSpec state;
-    if (!r.node(p + ".hs")) throw InputError(r.where(p), p + ".hs", "", "required", "0 < hs <= 30 m");
-    r.number(p + ".hs", state.hs);
-    r.number(p + ".tp", state.tp);
-    r.number(p + ".tz", state.tz);
-    r.number(p + ".probability", state.probability);
+}
+
+std::vector<SeaStateSpec> read_sea_states(const Reader& r) {
+  return read_elements<SeaStateSpec>(r, "seas.states", [&](const std::string& p, const SeaStateSpec& state) {
+    if (!r.node(p + ".hs")) {
+      throw InputError(r.where(p), p + ".hs", "", "required", detail::find_key_row("seas.states[].hs")->key.allowed());
+    }
     if ((state.tp > 0) == (state.tz > 0)) {
       throw InputError(r.where(p + ".hs"), p, "", "exactly one of tp and tz is required", "tp or tz");
     }
-    s.states.push_back(state);
-  }
+  });
+}
+
+// Exactly one sea description (a scatter diagram or listed states), listed states with a positive total
+// probability, and a known spectrum.
+void check_seas(const Reader& r, const CampaignSpec& s) {
   if (s.scatter.empty() == s.states.empty()) {
     throw InputError(InputLocation{s.file, 0, 0}, "seas", s.scatter.empty() ? "neither" : "both",
                      "exactly one sea description is required", "seas.scatter (CSV) or [[seas.states]]");
@@ -256,32 +255,19 @@ void read_spec(const Reader& r, CampaignSpec& s) {
                        "non-negative values with a positive sum");
     }
   }
-  r.string("seas.spectrum", s.spectrum);
   require_one_of(s.spectrum, {"jonswap", "pierson-moskowitz"}, r, "seas.spectrum");
-  r.number("seas.gamma", s.gamma);
-  r.string("seas.spreading", s.spreading);
-  r.number("seas.probability_cover", s.probability_cover);
-  r.number("seas.min_cell_probability", s.min_cell_probability);
-  r.numbers("headings.values", s.headings_deg);
-  r.numbers("headings.probabilities", s.heading_probabilities);
+}
+
+void check_headings_and_speeds(const Reader& r, const CampaignSpec& s) {
   check_probabilities(s.heading_probabilities, s.headings_deg.size(), r, "headings.probabilities", "headings.values");
-  r.numbers("speeds.values", s.speeds);
-  r.numbers("speeds.probabilities", s.speed_probabilities);
   check_probabilities(s.speed_probabilities, s.speeds.size(), r, "speeds.probabilities", "speeds.values");
   if (s.headings_deg.empty())
     throw InputError(r.where("headings.values"), "headings.values", "[]", "empty", "one heading or more");
   if (s.speeds.empty()) throw InputError(r.where("speeds.values"), "speeds.values", "[]", "empty", "one speed or more");
-  r.number("simulation.duration", s.duration);
-  r.number("simulation.dt", s.dt);
-  r.number("simulation.ramp", s.ramp);
-  r.number("simulation.transient", s.transient);
-  r.number("simulation.repeat_period", s.repeat_period);
-  r.number("simulation.energy_fraction", s.energy_fraction);
-  r.integer("simulation.realizations", s.realizations);
-  std::int64_t seed = static_cast<std::int64_t>(s.seed);
-  r.integer("simulation.seed", seed);
-  s.seed = static_cast<std::uint64_t>(seed);
-  r.boolean("simulation.linear", s.linear);
+}
+
+// The time settings against each other, and a linear campaign for the (linear) global Cummins model.
+void check_simulation(const Reader& r, const CampaignSpec& s) {
   if (s.transient >= s.duration) {
     throw InputError(r.where("simulation.transient"), "simulation.transient", format_value(s.transient),
                      "not shorter than the duration", "0 <= transient < duration = " + format_value(s.duration) + " s");
@@ -299,64 +285,63 @@ void read_spec(const Reader& r, CampaignSpec& s) {
     throw InputError(r.where("simulation.linear"), "simulation.linear", "false",
                      "the global Cummins model of a WAMIT database is linear", "true (or a vessel.file campaign)");
   }
-  r.strings("responses.outputs", s.outputs);
-  r.integer("responses.histogram_bins", s.histogram_bins);
-  for (std::size_t i = 0; i < r.count("responses.fatigue"); ++i) {
-    const std::string p = "responses.fatigue[" + std::to_string(i) + "]";
-    FatigueSpec f;
-    r.string(p + ".output", f.output);
-    r.string(p + ".sn", f.sn);
-    r.number(p + ".stress_factor", f.stress_factor);
-    r.number(p + ".scf", f.scf);
+}
+
+std::vector<FatigueSpec> read_fatigue(const Reader& r) {
+  return read_elements<FatigueSpec>(r, "responses.fatigue", [&](const std::string& p, FatigueSpec& f) {
     if (f.output.empty()) throw InputError(r.where(p + ".sn"), p + ".output", "", "required", "a response name");
-    if (f.sn.empty()) f.sn = "dnv:in_air:D";
-    s.fatigue.push_back(f);
-  }
-  r.strings("statistics.fits", s.fits);
-  for (std::size_t i = 0; i < s.fits.size(); ++i) {
-    require_one_of(s.fits[i], {"gumbel", "gev", "gpd"}, r, "statistics.fits");
-  }
-  r.number("statistics.target_duration", s.target_duration);
-  r.number("statistics.pot_quantile", s.pot_quantile);
-  r.number("long_term.life_years", s.life_years);
-  r.numbers("long_term.return_periods", s.return_periods);
-  r.numbers("long_term.probability_levels", s.probability_levels);
-  r.integer("long_term.bootstrap", s.bootstrap);
-  r.string("long_term.peak_model", s.peak_model);
+    if (f.sn.empty()) set_default(f, "responses.fatigue[].sn");
+  });
+}
+
+void check_statistics(const Reader& r, const CampaignSpec& s) {
+  for (const auto& fit : s.fits) require_one_of(fit, {"gumbel", "gev", "gpd"}, r, "statistics.fits");
   require_one_of(s.peak_model, {"weibull", "rayleigh"}, r, "long_term.peak_model");
-  for (std::size_t i = 0; i < r.count("operability.criteria"); ++i) {
-    const std::string p = "operability.criteria[" + std::to_string(i) + "]";
-    CriterionSpec c;
-    r.string(p + ".output", c.output);
-    r.string(p + ".statistic", c.statistic);
-    r.number(p + ".limit", c.limit);
-    r.number(p + ".threshold", c.threshold);
-    r.number(p + ".velocity_threshold", c.velocity_threshold);
+}
+
+// Slamming and green water: a relative motion output, its threshold, a probability limit; slamming also its
+// re-entry velocity.
+void check_event_criterion(const Reader& r, const std::string& p, const CriterionSpec& c) {
+  if (c.output.rfind("relmot@", 0) != 0) {
+    throw InputError(r.where(p + ".output"), p + ".output", c.output, "not a relative motion output for " + c.statistic,
+                     "relmot@X:Y");
+  }
+  if (!r.node(p + ".threshold")) {
+    throw InputError(r.where(p + ".output"), p + ".threshold", "", "required with statistic " + c.statistic,
+                     c.statistic == "slamming" ? "the local draft > 0 m" : "the local freeboard > 0 m");
+  }
+  if (c.limit > 1.0) {
+    throw InputError(r.where(p + ".limit"), p + ".limit", format_value(c.limit), "a probability per cycle above 1",
+                     "0 < limit <= 1 for " + c.statistic);
+  }
+}
+
+std::vector<CriterionSpec> read_criteria(const Reader& r) {
+  return read_elements<CriterionSpec>(r, "operability.criteria", [&](const std::string& p, CriterionSpec& c) {
     if (c.output.empty()) throw InputError(r.where(p), p + ".output", "", "required", "a response name");
     if (!r.node(p + ".limit")) throw InputError(r.where(p), p + ".limit", "", "required", "limit > 0");
-    if (c.statistic.empty()) c.statistic = "rms";
+    if (c.statistic.empty()) set_default(c, "operability.criteria[].statistic");
     require_one_of(c.statistic, {"rms", "max", "slamming", "green_water"}, r, p + ".statistic");
-    if (c.is_event()) {
-      if (c.output.rfind("relmot@", 0) != 0) {
-        throw InputError(r.where(p + ".output"), p + ".output", c.output,
-                         "not a relative motion output for " + c.statistic, "relmot@X:Y");
-      }
-      if (!r.node(p + ".threshold")) {
-        throw InputError(r.where(p + ".output"), p + ".threshold", "", "required with statistic " + c.statistic,
-                         c.statistic == "slamming" ? "the local draft > 0 m" : "the local freeboard > 0 m");
-      }
-      if (c.limit > 1.0) {
-        throw InputError(r.where(p + ".limit"), p + ".limit", format_value(c.limit), "a probability per cycle above 1",
-                         "0 < limit <= 1 for " + c.statistic);
-      }
-    }
+    if (c.is_event()) check_event_criterion(r, p, c);
     if (c.statistic == "slamming" && !r.node(p + ".velocity_threshold")) {
       throw InputError(r.where(p + ".output"), p + ".velocity_threshold", "", "required with statistic slamming",
                        "velocity_threshold > 0 m/s (Ochi 1964: 0.093 sqrt(g L))");
     }
-    s.criteria.push_back(c);
-  }
-  r.number("storage.series_budget_mb", s.series_budget_mb);
+  });
+}
+
+// The spec from the validated leaves: every keyed field from the table (defaults, then the file), then the rules
+// across keys, in the order of the file's tables.
+void read_spec(const Reader& r, CampaignSpec& s) {
+  read_fields(r, s);
+  check_vessel_source(r, s);
+  s.states = read_sea_states(r);
+  check_seas(r, s);
+  check_headings_and_speeds(r, s);
+  check_simulation(r, s);
+  s.fatigue = read_fatigue(r);
+  check_statistics(r, s);
+  s.criteria = read_criteria(r);
 }
 
 // The inline vessel tables ([vessel.hull], [vessel.mass], … : every sub-table of [vessel]), moved out of the
@@ -389,105 +374,6 @@ void read_inline_vessel(const toml::table& tables, CampaignSpec& spec) {
 }
 
 }  // namespace
-
-std::string CampaignKey::allowed() const {
-  if (type == "boolean") return "true, false";
-  if (type == "string" || type == "string list" || type == "table list" || type == "table") return description;
-  const std::string name = path.substr(path.rfind('.') == std::string::npos ? 0 : path.rfind('.') + 1);
-  std::string out;
-  if (min > -inf) out += format_value(min) + (min_inclusive ? " <= " : " < ");
-  out += name;
-  if (max < inf) out += std::string(max_inclusive ? " <= " : " < ") + format_value(max);
-  if (unit != "-") out += " " + unit;
-  return out;
-}
-
-const std::vector<CampaignKey>& campaign_keys() {
-  static const std::vector<CampaignKey> keys{
-      key("name", "string", "-", "\"campaign\"", "a name for reports"),
-      key("vessel.file", "string", "-", "—", "vessel file (docs/hull_and_hydrostatics.md) for the strip modal model"),
-      key("vessel.<table>", "table", "-", "—",
-          "inline vessel tables instead of vessel.file: [vessel.hull], [vessel.mass], ... with the vessel file's keys"),
-      key("vessel.wamit", "string", "-", "—", "WAMIT output prefix (PREFIX.1, PREFIX.3) for the global Cummins model"),
-      key("vessel.mass_file", "string", "-", "—", "Cummins body file (docs/time_domain.md), required with wamit"),
-      key("vessel.rho", "number", "kg/m^3", "1025", "water density of the WAMIT database", 0, false, 2000),
-      key("vessel.g", "number", "m/s^2", "9.80665", "gravity of the WAMIT database", 0, false, 20),
-      key("vessel.ulen", "number", "m", "1", "WAMIT length scale ULEN", 0, false),
-      key("seas.scatter", "string", "-", "—", "scatter diagram CSV (docs/input.md, IACS Rec. 34 layout)"),
-      key("seas.states", "table list", "-", "—",
-          "explicit sea states: [[seas.states]] tables with hs, tp or tz, probability"),
-      key("seas.states[].hs", "number", "m", "required", "significant wave height", 0, false, 30),
-      key("seas.states[].tp", "number", "s", "—", "peak period (or tz)", 0, false, 40),
-      key("seas.states[].tz", "number", "s", "—", "zero up-crossing period (or tp)", 0, false, 40),
-      key("seas.states[].probability", "number", "-", "1", "weight of the sea state", 0, true, 1e12),
-      key("seas.spectrum", "string", "-", "\"jonswap\"", "jonswap, pierson-moskowitz"),
-      key("seas.gamma", "number", "-", "3.3", "JONSWAP peak enhancement", 1, true, 10),
-      key("seas.spreading", "string", "-", "\"none\"", "none, cos2s:S, cosn:N, wrapped-normal:SIGMA_DEG"),
-      key("seas.probability_cover", "number", "-", "1", "keep the most probable sea states holding this fraction", 0,
-          false, 1),
-      key("seas.min_cell_probability", "number", "-", "0", "and drop sea states below this probability", 0, true, 1,
-          false),
-      key("headings.values", "number list", "deg", "[180]", "wave headings (0 following, 180 head seas)", 0, true, 360),
-      key("headings.probabilities", "number list", "-", "uniform", "heading weights", 0, true, 1e12),
-      key("speeds.values", "number list", "m/s", "[0]", "ship speeds", 0, true, 30),
-      key("speeds.probabilities", "number list", "-", "uniform", "speed weights", 0, true, 1e12),
-      key("simulation.duration", "number", "s", "1200", "simulated time per realization", 0, false, 1e6),
-      key("simulation.dt", "number", "s", "0.05", "time step", 0, false, 10),
-      key("simulation.ramp", "number", "s", "20", "ramp-in time of the sea", 0, false, 1e5),
-      key("simulation.transient", "number", "s", "30", "time left out of the statistics", 0, true, 1e6),
-      key("simulation.repeat_period", "number", "s", "0", "T_repeat of the sea discretisation (0: the duration)", 0,
-          true, 1e7),
-      key("simulation.energy_fraction", "number", "-", "0.999", "fraction of m0 kept by the discretisation", 0.5, true,
-          1, false),
-      key("simulation.realizations", "integer", "-", "2", "realizations per condition", 1, true, 1e6),
-      key("simulation.seed", "integer", "-", "1", "campaign seed (Philox key)", 0, true, 9.007199254740992e15),
-      key("simulation.linear", "boolean", "-", "true", "every nonlinear part off"),
-      key("responses.outputs", "string list", "-", "the model's defaults", "responses recorded, e.g. [\"heave\"]"),
-      key("responses.histogram_bins", "integer", "-", "32", "range and mean bins of the rainflow histograms", 2, true,
-          1000),
-      key("responses.fatigue", "table list", "-", "—",
-          "fatigue cuts: [[responses.fatigue]] with output, sn, stress_factor, scf"),
-      key("responses.fatigue[].output", "string", "-", "required", "response whose ranges are counted"),
-      key("responses.fatigue[].sn", "string", "-", "\"dnv:in_air:D\"",
-          "S-N curve: dnv:ENV:CURVE or custom:m,loga[,...]"),
-      key("responses.fatigue[].stress_factor", "number", "MPa/unit", "1", "load range to stress range", 0, false),
-      key("responses.fatigue[].scf", "number", "-", "1", "stress concentration factor", 0, false, 100),
-      key("statistics.fits", "string list", "-", "[\"gumbel\"]", "fits per condition: gumbel, gev (maxima), gpd (peaks)"),
-      key("statistics.target_duration", "number", "s", "10800", "duration of the most probable maximum", 0, false, 1e9),
-      key("long_term.life_years", "number", "year", "25", "design life", 0, false, 1000),
-      key("long_term.return_periods", "number list", "year", "[1, 25]", "return periods of the return levels", 0, false,
-          1e6),
-      key("long_term.probability_levels", "number list", "-", "[1e-8]", "exceedance probabilities per peak", 0, false,
-          1, false),
-      key("long_term.bootstrap", "integer", "-", "200", "bootstrap replicates of the uncertainty", 10, true, 100000),
-      key("long_term.peak_model", "string", "-", "\"weibull\"", "weibull, rayleigh"),
-      key("operability.criteria", "table list", "-", "—",
-          "criteria: [[operability.criteria]] with output, statistic, limit"),
-      key("operability.criteria[].output", "string", "-", "required", "response name"),
-      key("operability.criteria[].statistic", "string", "-", "\"rms\"",
-          "rms, max, slamming, green_water (probability per cycle of relmot@X:Y)"),
-      key("operability.criteria[].limit", "number", "unit", "required",
-          "largest operable value (a probability per cycle for slamming, green_water)", 0, false),
-      key("operability.criteria[].threshold", "number", "m", "required for slamming, green_water",
-          "slamming: the local draft at the station; green_water: the local freeboard", 0, false, 1e3),
-      key("operability.criteria[].velocity_threshold", "number", "m/s", "required for slamming",
-          "re-entry relative velocity of slamming, Ochi (1964): 0.093 sqrt(g L)", 0, false, 1e3),
-      key("storage.series_budget_mb", "number", "MB", "512", "disk budget of --save-series", 0, true),
-      key("statistics.pot_quantile", "number", "-", "0.9",
-          "threshold of the gpd fit (peaks over threshold): this quantile of each condition's peaks", 0.5, true, 1, false),
-  };
-  return keys;
-}
-
-std::string campaign_keys_markdown() {
-  std::string out = "| key | type | unit | default | allowed | description |\n|---|---|---|---|---|---|\n";
-  for (const auto& k : campaign_keys()) {
-    const bool text = k.type == "string" || k.type == "string list" || k.type == "table list" || k.type == "table";
-    out += "| `" + k.path + "` | " + k.type + " | " + k.unit + " | " + k.default_text + " | " +
-           (text ? std::string("—") : k.allowed()) + " | " + k.description + " |\n";
-  }
-  return out;
-}
 
 std::string CampaignSpec::resolve(const std::string& path) const {
   if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
@@ -552,8 +438,11 @@ struct SeaState {
 
 }  // namespace
 
-CampaignPlan expand_campaign(const CampaignSpec& s) {
-  CampaignPlan plan;
+namespace {
+
+// The sea states of the scatter diagram (every cell, with its row and column) or the listed states (normalised,
+// those of zero probability left out).
+std::vector<SeaState> sea_states(const CampaignSpec& s, CampaignPlan& plan) {
   std::vector<SeaState> states;
   if (!s.scatter.empty()) {
     const auto diagram = spectra::read_scatter_diagram(s.resolve(s.scatter));
@@ -565,62 +454,83 @@ CampaignPlan expand_campaign(const CampaignSpec& s) {
                         static_cast<std::int64_t>(c.hs_index * diagram.period().size() + c.period_index),
                         static_cast<std::int64_t>(c.hs_index), static_cast<std::int64_t>(c.period_index)});
     }
-  } else {
-    double total = 0;
-    for (const auto& st : s.states) total += st.probability;
-    for (std::size_t i = 0; i < s.states.size(); ++i) {
-      const auto& st = s.states[i];
-      if (st.probability <= 0) continue;
-      states.push_back({st.hs, st.tp > 0 ? st.tp : st.tz, st.probability / total, st.tp <= 0, -1, -1, -1});
-    }
+    return states;
   }
-  plan.cells_total = states.size();
-  // The most probable states first (ties: the earlier one), kept until their sum reaches the cover.
+  double total = 0;
+  for (const auto& st : s.states) total += st.probability;
+  for (const auto& st : s.states) {
+    if (st.probability <= 0) continue;
+    states.push_back({st.hs, st.tp > 0 ? st.tp : st.tz, st.probability / total, st.tp <= 0, -1, -1, -1});
+  }
+  return states;
+}
+
+// The cut-off: the most probable states first (ties: the earlier one), kept until their sum reaches the cover,
+// those below min_cell_probability dropped. Returns the kept flags and adds their probability to `covered`.
+std::vector<bool> kept_states(const CampaignSpec& s, const std::vector<SeaState>& states, double& covered) {
   std::vector<std::size_t> order(states.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return states[a].probability > states[b].probability; });
   std::vector<bool> keep(states.size(), false);
-  double covered = 0;
   for (const std::size_t i : order) {
     if (covered >= s.probability_cover * (1 - 1e-12)) break;
     if (states[i].probability < s.min_cell_probability) continue;
     keep[i] = true;
     covered += states[i].probability;
   }
-  const auto weights = [](const std::vector<double>& p, std::size_t n) {
-    std::vector<double> w(n, 1.0 / static_cast<double>(n));
-    if (!p.empty()) {
-      const double total = std::accumulate(p.begin(), p.end(), 0.0);
-      for (std::size_t i = 0; i < n; ++i) w[i] = p[i] / total;
+  return keep;
+}
+
+// Normalised weights of n entries: the given probabilities, or uniform when there are none.
+std::vector<double> weights(const std::vector<double>& p, std::size_t n) {
+  std::vector<double> w(n, 1.0 / static_cast<double>(n));
+  if (!p.empty()) {
+    const double total = std::accumulate(p.begin(), p.end(), 0.0);
+    for (std::size_t i = 0; i < n; ++i) w[i] = p[i] / total;
+  }
+  return w;
+}
+
+// The conditions of one sea state: every heading × speed, with tz and tp both (the one not given from the
+// spectrum's moments or its peak).
+void add_conditions(const CampaignSpec& s, const SeaState& st, const std::vector<double>& wh,
+                    const std::vector<double>& ws, CampaignPlan& plan) {
+  const auto spectrum = make_sea(s, st.hs, st.is_tz ? 0 : st.period, st.is_tz ? st.period : 0);
+  const double m0 = spectra::spectral_moment(*spectrum, 0), m2 = spectra::spectral_moment(*spectrum, 2);
+  const double tz = st.is_tz ? st.period : 2 * M_PI * std::sqrt(m0 / m2);
+  const double tp = st.is_tz ? 2 * M_PI / spectra::peak_frequency(*spectrum, 0.05, 10.0) : st.period;
+  for (std::size_t h = 0; h < s.headings_deg.size(); ++h) {
+    for (std::size_t v = 0; v < s.speeds.size(); ++v) {
+      Condition c;
+      c.id = static_cast<std::int64_t>(plan.conditions.size());
+      c.hs = st.hs, c.tp = tp, c.tz = tz;
+      c.heading_deg = s.headings_deg[h];
+      c.speed = s.speeds[v];
+      c.probability = st.probability * wh[h] * ws[v];
+      c.cell = st.cell, c.hs_index = st.row, c.period_index = st.column;
+      c.spectrum = spectrum;
+      c.spectrum_text = spectrum->describe();
+      plan.conditions.push_back(std::move(c));
     }
-    return w;
-  };
+  }
+}
+
+}  // namespace
+
+CampaignPlan expand_campaign(const CampaignSpec& s) {
+  CampaignPlan plan;
+  const auto states = sea_states(s, plan);
+  plan.cells_total = states.size();
+  double covered = 0;
+  const auto keep = kept_states(s, states, covered);
   const auto wh = weights(s.heading_probabilities, s.headings_deg.size());
   const auto ws = weights(s.speed_probabilities, s.speeds.size());
   plan.skipped_probability = covered > 1.0 - 1e-12 ? 0.0 : 1.0 - covered;  // rounding of the sum
   for (std::size_t i = 0; i < states.size(); ++i) {
     if (!keep[i]) continue;
     ++plan.cells_kept;
-    const auto& st = states[i];
-    const auto spectrum = make_sea(s, st.hs, st.is_tz ? 0 : st.period, st.is_tz ? st.period : 0);
-    const double m0 = spectra::spectral_moment(*spectrum, 0), m2 = spectra::spectral_moment(*spectrum, 2);
-    const double tz = st.is_tz ? st.period : 2 * M_PI * std::sqrt(m0 / m2);
-    const double tp = st.is_tz ? 2 * M_PI / spectra::peak_frequency(*spectrum, 0.05, 10.0) : st.period;
-    for (std::size_t h = 0; h < s.headings_deg.size(); ++h) {
-      for (std::size_t v = 0; v < s.speeds.size(); ++v) {
-        Condition c;
-        c.id = static_cast<std::int64_t>(plan.conditions.size());
-        c.hs = st.hs, c.tp = tp, c.tz = tz;
-        c.heading_deg = s.headings_deg[h];
-        c.speed = s.speeds[v];
-        c.probability = st.probability * wh[h] * ws[v];
-        c.cell = st.cell, c.hs_index = st.row, c.period_index = st.column;
-        c.spectrum = spectrum;
-        c.spectrum_text = spectrum->describe();
-        plan.conditions.push_back(std::move(c));
-      }
-    }
+    add_conditions(s, states[i], wh, ws, plan);
   }
   return plan;
 }

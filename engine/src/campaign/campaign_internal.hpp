@@ -43,6 +43,10 @@ struct CampaignModels {
   [[nodiscard]] db::RealizationRecord simulate(const db::TaskKey& key, SimulatorWorkspace& workspace, std::size_t speed,
                                                bool save_series, const std::string& replay) const;
   void reduce(const Condition& c, const SimulationResult& result, db::RealizationRecord& record) const;
+  void reduce_response(const Condition& c, const std::string& name, const std::vector<double>& series, double dt,
+                       std::size_t first, db::RealizationRecord& record) const;
+  void count_events(std::size_t criterion, const SimulationResult& result, std::size_t first,
+                    db::RealizationRecord& record) const;
 };
 
 /// The spectral references of every condition and output.

@@ -10,7 +10,7 @@
 #include <map>
 #include <numbers>
 #include <numeric>
-#include <tuple>
+#include <compare>
 
 #include "campaign_long_term.hpp"
 #include "seaway/db/results_reader.hpp"
@@ -142,6 +142,9 @@ double rice_expected_maximum(const Reference& r, double t) {
   return n > 1 ? std::sqrt(r.m0) * kernels::expected_maximum_of_peaks(n, epsilon) : std::nan("");
 }
 
+// The parameters of a GPD fit, in the order of kernels::parameter_names(ExtremeModel::gpd): scale σ, shape ξ.
+constexpr std::size_t gpd_scale = 0, gpd_shape = 1;
+
 // Peaks over threshold of one condition (Coles 2001 §4.3, §5.3.2): u = the `quantile` of the pooled peaks,
 // the realizations' peak sequences declustered by runs (a cluster ends at the first peak <= u; realizations
 // never join), GPD MLE of the cluster excesses (kernels::fit_gpd), rate λ = clusters per peak; the level
@@ -170,13 +173,13 @@ void pot_results(const results::ConditionPeaks& peaks, double quantile, double t
     fit.rate = lambda;
     const double n = double(total) / (double(peaks.realizations()) * t_sim) * target;
     const auto level = kernels::return_level(fit, n, 0.95, kernels::IntervalMethod::delta);
-    const double sigma = fit.params[0], xi = fit.params[1];
+    const double sigma = fit.params[gpd_scale], xi = fit.params[gpd_shape];
     const double var_lambda = lambda * (1 - lambda) / double(total);
     const double d_lambda = sigma * std::pow(n, xi) * std::pow(lambda, xi - 1);
     const auto se = fit.standard_errors();
     add("gpd_threshold", u, std::nan(""));
-    add("gpd_scale", sigma, se[0]);
-    add("gpd_shape", xi, se[1]);
+    add("gpd_scale", sigma, se[gpd_scale]);
+    add("gpd_shape", xi, se[gpd_shape]);
     add("gpd_rate", lambda, std::sqrt(var_lambda));
     add("gpd_level_target", level.level,
         std::sqrt(level.standard_error * level.standard_error + d_lambda * d_lambda * var_lambda));
@@ -184,6 +187,13 @@ void pot_results(const results::ConditionPeaks& peaks, double quantile, double t
     // fewer than 3 clusters above u, or a degenerate sample: no POT fit
   }
 }
+
+// One period column of the scatter diagram at one heading and speed (the cells of an operability limit).
+struct PeriodColumn {
+  double heading = 0, speed = 0;  // [deg], [m/s]
+  std::int64_t period_index = 0;
+  friend auto operator<=>(const PeriodColumn&, const PeriodColumn&) = default;
+};
 
 // Everything the long-term step keeps of one response across conditions.
 struct ResponseLongTerm {
@@ -444,7 +454,7 @@ class ResultsBuilder {
   void operability_finish(const std::vector<ConditionData>& conditions) {
     if (spec_.criteria.empty()) return;
     std::map<std::pair<double, double>, std::pair<double, double>> totals;  // (heading, speed) → (operable p, p)
-    std::map<std::tuple<double, double, std::int64_t>, std::vector<const ConditionData*>> columns;
+    std::map<PeriodColumn, std::vector<const ConditionData*>> columns;
     std::map<std::int64_t, double> column_period;
     for (const auto& c : conditions) {
       if (!worst_.count(c.id)) continue;
@@ -476,8 +486,8 @@ class ResultsBuilder {
         }
         hs_ok = c->hs, ratio_ok = r;
       }
-      const double period = list.front()->period_index >= 0 ? column_period[std::get<2>(key)] : 0.0;
-      limits_.rows.push_back({std::get<0>(key), std::get<1>(key), period, limit, std::int64_t(bounded)});
+      const double period = list.front()->period_index >= 0 ? column_period[key.period_index] : 0.0;
+      limits_.rows.push_back({key.heading, key.speed, period, limit, std::int64_t(bounded)});
     }
   }
 

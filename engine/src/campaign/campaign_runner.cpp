@@ -186,76 +186,84 @@ db::RealizationRecord CampaignModels::simulate(const db::TaskKey& key, Simulator
 void CampaignModels::reduce(const Condition& c, const SimulationResult& result, db::RealizationRecord& record) const {
   const auto first = static_cast<std::size_t>(std::ceil(spec.transient / result.dt - 1e-9));
   for (std::size_t i = 0; i < result.names.size(); ++i) {
-    const auto& name = result.names[i];
-    const auto& series = result.series[i];
-    kernels::RunningStatisticsOptions options;
-    options.dt = result.dt;
-    kernels::RunningStatistics stats(options);
-    const auto& ref = references.at({c.id, name});
-    const double sigma = ref.m0 > 0 ? std::sqrt(ref.m0) : 1.0;
-    const auto bins = static_cast<std::size_t>(spec.histogram_bins);
-    kernels::RangeMeanHistogram histogram(10 * sigma, bins, -5 * sigma, 5 * sigma, bins);
-    kernels::RainflowCounter counter;
-    const auto curve = curves.find(name);
-    std::optional<kernels::MinerAccumulator> miner;
-    if (curve != curves.end()) miner.emplace(curve->second);
-    const auto sink = [&](double range, double mean, double count) {
-      histogram.add(range, mean, count);
-      if (miner) (*miner)(range, mean, count);
-    };
-    for (std::size_t j = first; j < series.size(); ++j) {
-      stats.add(series[j]);
-      counter.add(series[j], sink);
-    }
-    stats.finish();
-    for (const auto& cycle : counter.residue_cycles(kernels::RainflowResidue::half))
-      sink(cycle.range, cycle.mean, cycle.count);
-    db::StatisticRow row;
-    row.response = name;
-    row.max = stats.max(), row.min = stats.min(), row.mean = stats.mean(), row.std_dev = stats.std_dev();
-    row.skewness = stats.skewness(), row.kurtosis = stats.kurtosis();
-    row.upcrossings = static_cast<std::int64_t>(stats.up_crossings());
-    row.damage = miner ? miner->result().damage : 0.0;
-    record.statistics.push_back(std::move(row));
-    record.peaks.push_back({name, stats.peaks()});
-    for (std::size_t r = 0; r < histogram.range_bins(); ++r) {
-      for (std::size_t m = 0; m < histogram.mean_bins(); ++m) {
-        const double n = histogram.count(r, m);
-        if (n == 0) continue;
-        const double rw = 10 * sigma / double(bins), mw = 10 * sigma / double(bins);
-        record.histogram.push_back({name, static_cast<std::int64_t>(r), static_cast<std::int64_t>(m), double(r) * rw,
-                                    double(r + 1) * rw, -5 * sigma + double(m) * mw, -5 * sigma + double(m + 1) * mw,
-                                    n});
-      }
-    }
+    reduce_response(c, result.names[i], result.series[i], result.dt, first, record);
   }
-  // Slamming and green water (docs/campaigns.md "Operability"): events of the relative motion r = relmot@X:Y
-  // after the transient. Slamming (Ochi 1964): the bottom re-enters, r up-crosses −T, with the relative
-  // velocity (r[j+1] − r[j])/dt above velocity_threshold; green water: r up-crosses +F. One row per criterion:
-  // upcrossings = the events, mean = max = min = events per zero up-crossing cycle of r.
   for (std::size_t k = 0; k < spec.criteria.size(); ++k) {
-    const auto& criterion = spec.criteria[k];
-    if (!criterion.is_event()) continue;
-    const auto at = std::find(result.names.begin(), result.names.end(), criterion.output);
-    if (at == result.names.end()) continue;
-    const auto i = static_cast<std::size_t>(at - result.names.begin());
-    const auto& r = result.series[i];
-    const bool slamming = criterion.statistic == "slamming";
-    const double level = slamming ? -criterion.threshold : criterion.threshold;
-    std::int64_t events = 0;
-    for (std::size_t j = first; j + 1 < r.size(); ++j) {
-      if (!(r[j] < level && r[j + 1] >= level)) continue;
-      if (!slamming || (r[j + 1] - r[j]) / result.dt > criterion.velocity_threshold) ++events;
-    }
-    const auto cycles = record.statistics[i].upcrossings;
-    const double p = cycles > 0 ? double(events) / double(cycles) : 0.0;
-    db::StatisticRow row;
-    row.response = event_response_name(criterion, k);
-    row.max = p, row.min = p, row.mean = p, row.std_dev = 0, row.skewness = 0, row.kurtosis = 0;
-    row.upcrossings = events;
-    row.damage = 0;
-    record.statistics.push_back(std::move(row));
+    if (spec.criteria[k].is_event()) count_events(k, result, first, record);
   }
+}
+
+// One response after the transient (samples from `first`): its statistics row, its peaks, and its rainflow
+// range–mean histogram over ±5σ of the spectral reference (with the Miner damage of a fatigue cut).
+void CampaignModels::reduce_response(const Condition& c, const std::string& name, const std::vector<double>& series,
+                                     double dt, std::size_t first, db::RealizationRecord& record) const {
+  kernels::RunningStatisticsOptions options;
+  options.dt = dt;
+  kernels::RunningStatistics stats(options);
+  const auto& ref = references.at({c.id, name});
+  const double sigma = ref.m0 > 0 ? std::sqrt(ref.m0) : 1.0;
+  const auto bins = static_cast<std::size_t>(spec.histogram_bins);
+  kernels::RangeMeanHistogram histogram(10 * sigma, bins, -5 * sigma, 5 * sigma, bins);
+  kernels::RainflowCounter counter;
+  const auto curve = curves.find(name);
+  std::optional<kernels::MinerAccumulator> miner;
+  if (curve != curves.end()) miner.emplace(curve->second);
+  const auto sink = [&](double range, double mean, double count) {
+    histogram.add(range, mean, count);
+    if (miner) (*miner)(range, mean, count);
+  };
+  for (std::size_t j = first; j < series.size(); ++j) {
+    stats.add(series[j]);
+    counter.add(series[j], sink);
+  }
+  stats.finish();
+  for (const auto& cycle : counter.residue_cycles(kernels::RainflowResidue::half))
+    sink(cycle.range, cycle.mean, cycle.count);
+  db::StatisticRow row;
+  row.response = name;
+  row.max = stats.max(), row.min = stats.min(), row.mean = stats.mean(), row.std_dev = stats.std_dev();
+  row.skewness = stats.skewness(), row.kurtosis = stats.kurtosis();
+  row.upcrossings = static_cast<std::int64_t>(stats.up_crossings());
+  row.damage = miner ? miner->result().damage : 0.0;
+  record.statistics.push_back(std::move(row));
+  record.peaks.push_back({name, stats.peaks()});
+  for (std::size_t r = 0; r < histogram.range_bins(); ++r) {
+    for (std::size_t m = 0; m < histogram.mean_bins(); ++m) {
+      const double n = histogram.count(r, m);
+      if (n == 0) continue;
+      const double rw = 10 * sigma / double(bins), mw = 10 * sigma / double(bins);
+      record.histogram.push_back({name, static_cast<std::int64_t>(r), static_cast<std::int64_t>(m), double(r) * rw,
+                                  double(r + 1) * rw, -5 * sigma + double(m) * mw, -5 * sigma + double(m + 1) * mw, n});
+    }
+  }
+}
+
+// Slamming and green water (docs/campaigns.md "Operability"): events of the relative motion r = relmot@X:Y
+// after the transient. Slamming (Ochi 1964): the bottom re-enters, r up-crosses −T, with the relative
+// velocity (r[j+1] − r[j])/dt above velocity_threshold; green water: r up-crosses +F. One row per criterion:
+// upcrossings = the events, mean = max = min = events per zero up-crossing cycle of r.
+void CampaignModels::count_events(std::size_t k, const SimulationResult& result, std::size_t first,
+                                  db::RealizationRecord& record) const {
+  const auto& criterion = spec.criteria[k];
+  const auto at = std::find(result.names.begin(), result.names.end(), criterion.output);
+  if (at == result.names.end()) return;
+  const auto i = static_cast<std::size_t>(at - result.names.begin());
+  const auto& r = result.series[i];
+  const bool slamming = criterion.statistic == "slamming";
+  const double level = slamming ? -criterion.threshold : criterion.threshold;
+  std::int64_t events = 0;
+  for (std::size_t j = first; j + 1 < r.size(); ++j) {
+    if (!(r[j] < level && r[j + 1] >= level)) continue;
+    if (!slamming || (r[j + 1] - r[j]) / result.dt > criterion.velocity_threshold) ++events;
+  }
+  const auto cycles = record.statistics[i].upcrossings;
+  const double p = cycles > 0 ? double(events) / double(cycles) : 0.0;
+  db::StatisticRow row;
+  row.response = event_response_name(criterion, k);
+  row.max = p, row.min = p, row.mean = p, row.std_dev = 0, row.skewness = 0, row.kurtosis = 0;
+  row.upcrossings = events;
+  row.damage = 0;
+  record.statistics.push_back(std::move(row));
 }
 
 double estimate_run_time(const CampaignSpec& spec, const CampaignPlan& plan, int threads, const std::string& db_path,
@@ -278,29 +286,33 @@ double estimate_run_time(const CampaignSpec& spec, const CampaignPlan& plan, int
   return per_condition * double(plan.conditions.size()) / std::max(1, threads);
 }
 
-RunSummary run_campaign(const CampaignSpec& spec, const CampaignPlan& plan, const RunOptions& options,
-                        std::ostream& progress_out) {
-  const int threads =
-      options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  // The hydrodynamic cache of the database (read before a --force-new discards it, and kept).
-  HydroCache cache(db::read_hydro_cache(options.db_path), options.db_path, options.log);
-  const CampaignModels models(spec, plan, &cache);
-  if (options.save_series) {
-    const std::int64_t count = options.only ? 1 : std::int64_t(plan.conditions.size()) * spec.realizations;
-    (void)check_series_budget(spec, count, models.outputs.size());
-  }
+namespace {
+
+int thread_count(int requested) {
+  return requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+db::CampaignRow campaign_row(const CampaignSpec& spec, const RunOptions& options) {
   db::CampaignRow row;
   row.name = spec.name;
   row.input_text = spec.text;
   row.input_hash = campaign_hash(spec);
   row.code_version = options.code_version;
   row.seed = spec.seed;
+  return row;
+}
+
+// Opens (or creates) the database and adds what this run needs before the realizations: the models built from
+// the cache's misses, the conditions with this shard's pending realizations, the conditions' tables.
+std::unique_ptr<db::CampaignStore> open_store(const CampaignModels& models, const RunOptions& options,
+                                              const db::CampaignRow& row, const HydroCache& cache) {
+  const auto& spec = models.spec;
   auto store = std::make_unique<db::CampaignStore>(
       options.db_path, row, options.force_new ? db::OpenPolicy::force_new : db::OpenPolicy::resume);
   store->set_size_limit(options.max_db_mb);
   cache.write_to(*store, options.force_new);
   std::vector<db::ConditionRow> conditions;
-  for (const auto& c : plan.conditions) {
+  for (const auto& c : models.plan.conditions) {
     conditions.push_back(
         {c.id, c.hs, c.tp, c.tz, c.heading_deg, c.speed, c.probability, c.spectrum_text, spec.realizations});
   }
@@ -309,34 +321,45 @@ RunSummary run_campaign(const CampaignSpec& spec, const CampaignPlan& plan, cons
     return (condition * spec.realizations + realization) % shard_count == shard_index;
   });
   store->replace_tables(condition_tables(models));
-  std::vector<db::TaskKey> tasks;
-  if (options.only) {
-    if (options.only->condition_id < 0 || options.only->condition_id >= std::int64_t(plan.conditions.size()) ||
-        options.only->realization_index < 0 || options.only->realization_index >= spec.realizations) {
-      throw InputError(
-          {}, "--only",
-          std::to_string(options.only->condition_id) + ":" + std::to_string(options.only->realization_index),
-          "no such realization",
-          "COND:REAL with 0 <= COND < " + std::to_string(plan.conditions.size()) + " and 0 <= REAL < " +
-              std::to_string(spec.realizations));
-    }
-    tasks.push_back({options.only->condition_id, options.only->realization_index});
-  } else {
-    tasks = store->pending();
+  return store;
+}
+
+// The realizations this invocation runs: `--only` (checked against the plan), else every pending one.
+std::vector<db::TaskKey> tasks_to_run(const CampaignSpec& spec, const CampaignPlan& plan, const RunOptions& options,
+                                      const db::CampaignStore& store) {
+  if (!options.only) return store.pending();
+  const auto& only = *options.only;
+  if (only.condition_id < 0 || only.condition_id >= std::int64_t(plan.conditions.size()) ||
+      only.realization_index < 0 || only.realization_index >= spec.realizations) {
+    throw InputError({}, "--only", std::to_string(only.condition_id) + ":" + std::to_string(only.realization_index),
+                     "no such realization",
+                     "COND:REAL with 0 <= COND < " + std::to_string(plan.conditions.size()) + " and 0 <= REAL < " +
+                         std::to_string(spec.realizations));
   }
+  return {{only.condition_id, only.realization_index}};
+}
+
+// What the graph of one run did.
+struct GraphOutcome {
+  std::int64_t written = 0, failed = 0;
+  int peak_parallel = 0;
+  double seconds = 0;
+  std::exception_ptr storage_error;  // the first error of the writer; the graph stopped there
+};
+
+// The TBB flow graph of a run: source of tasks → limiter (2 per thread in flight) → parallel simulation with a
+// per-thread workspace of each speed's simulator → sequencer (task order) → the single database writer.
+GraphOutcome run_graph(const CampaignModels& models, const std::vector<db::TaskKey>& tasks, const RunOptions& options,
+                       int threads, db::DbWriter& writer, kernels::ProgressReporter& progress) {
   const std::string host = host_name();
-  const std::string file = options.campaign_file.empty() ? spec.file : options.campaign_file;
+  const std::string file = options.campaign_file.empty() ? models.spec.file : options.campaign_file;
   const auto replay = [&](const db::TaskKey& k) {
     return "seaway run " + file + " --db " + options.db_path + " --only " + std::to_string(k.condition_id) + ":" +
            std::to_string(k.realization_index) + " --save-series";
   };
-
-  db::DbWriter writer(std::move(store));
-  kernels::ProgressReporter progress(progress_out, options.progress, static_cast<std::int64_t>(tasks.size()));
-  std::int64_t written = 0, failed = 0;
+  GraphOutcome outcome;
   std::atomic<bool> stop{false};
   std::atomic<int> in_flight{0}, peak_parallel{0};
-  std::exception_ptr storage_error;
   std::vector<std::unique_ptr<tbb::enumerable_thread_specific<std::unique_ptr<SimulatorWorkspace>>>> workspaces;
   for (const auto& sim : models.simulators) {
     const Simulator* s = sim.get();
@@ -362,7 +385,7 @@ RunSummary run_campaign(const CampaignSpec& spec, const CampaignPlan& plan, cons
     function_node<Job, Done> work(g, unlimited, [&](const Job& job) {
       if (stop.load()) return Done{job.sequence, {}};
       const std::size_t speed =
-          models.speed_index(plan.conditions.at(static_cast<std::size_t>(job.key.condition_id)).speed);
+          models.speed_index(models.plan.conditions.at(static_cast<std::size_t>(job.key.condition_id)).speed);
       auto& workspace = workspaces[speed]->local();
       const int now = ++in_flight;
       for (int seen = peak_parallel.load(); now > seen && !peak_parallel.compare_exchange_weak(seen, now);) {
@@ -376,12 +399,12 @@ RunSummary run_campaign(const CampaignSpec& spec, const CampaignPlan& plan, cons
     function_node<Done, continue_msg> write(g, serial, [&](Done d) {
       if (stop.load()) return continue_msg();
       try {
-        if (d.record.status == db::RealizationStatus::failed) ++failed;
+        if (d.record.status == db::RealizationStatus::failed) ++outcome.failed;
         writer.submit(std::move(d.record));
-        ++written;
-        progress.update(written, failed);
+        ++outcome.written;
+        progress.update(outcome.written, outcome.failed);
       } catch (...) {
-        storage_error = std::current_exception();
+        outcome.storage_error = std::current_exception();
         stop.store(true);
       }
       return continue_msg();
@@ -394,18 +417,27 @@ RunSummary run_campaign(const CampaignSpec& spec, const CampaignPlan& plan, cons
     source.activate();
     g.wait_for_all();
   });
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (storage_error) {
+  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  outcome.peak_parallel = peak_parallel.load();
+  return outcome;
+}
+
+// Commits what the writer holds; rethrows the graph's storage error first, if there was one.
+void close_writer(db::DbWriter& writer, const GraphOutcome& outcome) {
+  if (outcome.storage_error) {
     try {
       writer.close();
     } catch (const std::exception&) {
       // the first error is the one reported
     }
-    std::rethrow_exception(storage_error);
+    std::rethrow_exception(outcome.storage_error);
   }
   writer.close();
-  progress.finish(written, failed);
+}
 
+// Reopens the database after the writer closed it: the result tables (if asked) and the counts of the summary.
+RunSummary finish_run(const CampaignSpec& spec, const RunOptions& options, const db::CampaignRow& row,
+                      const GraphOutcome& outcome) {
   db::CampaignStore final_store(options.db_path, row, db::OpenPolicy::resume);
   final_store.set_size_limit(options.max_db_mb);
   if (options.results) compute_results(final_store, spec);
@@ -413,10 +445,33 @@ RunSummary run_campaign(const CampaignSpec& spec, const CampaignPlan& plan, cons
   summary.done = final_store.count(db::RealizationStatus::done);
   summary.failed = final_store.count(db::RealizationStatus::failed);
   summary.total = summary.done + summary.failed + final_store.count(db::RealizationStatus::pending);
-  summary.ran = written;
-  summary.seconds = seconds;
-  summary.peak_parallel = peak_parallel.load();
+  summary.ran = outcome.written;
+  summary.seconds = outcome.seconds;
+  summary.peak_parallel = outcome.peak_parallel;
   return summary;
+}
+
+}  // namespace
+
+RunSummary run_campaign(const CampaignSpec& spec, const CampaignPlan& plan, const RunOptions& options,
+                        std::ostream& progress_out) {
+  const int threads = thread_count(options.threads);
+  // The hydrodynamic cache of the database (read before a --force-new discards it, and kept).
+  HydroCache cache(db::read_hydro_cache(options.db_path), options.db_path, options.log);
+  const CampaignModels models(spec, plan, &cache);
+  if (options.save_series) {
+    const std::int64_t count = options.only ? 1 : std::int64_t(plan.conditions.size()) * spec.realizations;
+    (void)check_series_budget(spec, count, models.outputs.size());
+  }
+  const auto row = campaign_row(spec, options);
+  auto store = open_store(models, options, row, cache);
+  const auto tasks = tasks_to_run(spec, plan, options, *store);
+  db::DbWriter writer(std::move(store));
+  kernels::ProgressReporter progress(progress_out, options.progress, static_cast<std::int64_t>(tasks.size()));
+  const auto outcome = run_graph(models, tasks, options, threads, writer, progress);
+  close_writer(writer, outcome);
+  progress.finish(outcome.written, outcome.failed);
+  return finish_run(spec, options, row, outcome);
 }
 
 }  // namespace seaway::engine

@@ -14,12 +14,20 @@
 
 namespace seaway::engine {
 
+/// The value type of a campaign key.
+enum class KeyType { number, integer, boolean, string, number_list, string_list, table, table_list };
+
+/// The name of a key type as documented: "number", "integer", "boolean", "string", "number list", "string list",
+/// "table", "table list".
+[[nodiscard]] std::string to_string(KeyType type);
+
 /// One key of the campaign file. Keys of an array of tables are written `table[].key`.
 struct CampaignKey {
   std::string path;          ///< e.g. "simulation.duration"
-  std::string type;          ///< number, integer, boolean, string, number list, string list, table list
+  KeyType type = KeyType::number;
   std::string unit;          ///< e.g. "s"; "-" dimensionless
-  std::string default_text;  ///< the default as written, or "required" / "—"
+  std::string default_text;  ///< the default as written (from the typed default of the table), or a note such as
+                             ///< "required" / "—" for a key without a default value
   std::string description;   ///< one line
   double min = -1e300;       ///< numbers: the allowed range
   bool min_inclusive = true;
@@ -29,7 +37,8 @@ struct CampaignKey {
   [[nodiscard]] std::string allowed() const;
 };
 
-/// Every key of the campaign file, in documentation order.
+/// Every key of the campaign file, in documentation order. The table is the one source of the keys' types, units,
+/// defaults and ranges: the parser applies them (the spec structs below hold no defaults of their own).
 [[nodiscard]] const std::vector<CampaignKey>& campaign_keys();
 /// The key table as Markdown (docs/campaigns.md embeds it; a test keeps the two equal).
 [[nodiscard]] std::string campaign_keys_markdown();
@@ -39,15 +48,15 @@ struct SeaStateSpec {
   double hs = 0;           ///< [m]
   double tp = 0;           ///< [s]; 0 when tz is given
   double tz = 0;           ///< [s]; 0 when tp is given
-  double probability = 1;  ///< [-]
+  double probability = 0;  ///< [-]
 };
 
 /// A fatigue cut: a response, its load-to-stress factor and an S-N curve.
 struct FatigueSpec {
   std::string output;        ///< response name
   std::string sn;            ///< "dnv:ENV:CURVE" or "custom:m,loga[,...]" (kernels::SnCurve::parse)
-  double stress_factor = 1;  ///< load → stress range [MPa per unit of the response]
-  double scf = 1;            ///< stress concentration factor [-]
+  double stress_factor = 0;  ///< load → stress range [MPa per unit of the response]
+  double scf = 0;            ///< stress concentration factor [-]
 };
 
 /// An operability criterion: statistic of an output ≤ limit.
@@ -67,55 +76,58 @@ struct CriterionSpec {
 /// "criterion1:slamming:relmot@55:0".
 [[nodiscard]] std::string event_response_name(const CriterionSpec& criterion, std::size_t index);
 
-/// The campaign as written and validated (no file beyond the campaign itself read yet).
+/// The campaign as written and validated (no file beyond the campaign itself read yet). The keyed members are
+/// set by the parser from the file or the key table's defaults (campaign_keys()); a default-constructed spec holds
+/// zeros and empty lists, not the defaults.
 struct CampaignSpec {
   std::string file;  ///< the campaign file ("" for text)
   std::string dir;   ///< its directory, against which relative paths resolve
   std::string text;  ///< the full input text
-  std::string name = "campaign";
+  std::string name;
   // [vessel]
   std::string vessel_file;           ///< vessel file (strip modal model); exclusive with wamit and the inline tables
   std::optional<VesselSpec> vessel;  ///< the inline vessel tables [vessel.hull], [vessel.mass], … as parsed
   std::string vessel_text;           ///< those tables as TOML text (the vessel's part of the cache key)
   std::string wamit;        ///< WAMIT prefix (global Cummins model)
   std::string mass_file;    ///< body file of the Cummins model
-  double rho = 1025.0, g = 9.80665, ulen = 1.0;
+  double rho = 0, g = 0, ulen = 0;  ///< WAMIT database: [kg/m³], [m/s²], [m]
   // [seas]
   std::string scatter;  ///< scatter CSV; exclusive with states
   std::vector<SeaStateSpec> states;
-  std::string spectrum = "jonswap";
-  double gamma = 3.3;
-  std::string spreading = "none";
-  double probability_cover = 1.0;     ///< keep the most probable cells holding this fraction [-]
-  double min_cell_probability = 0.0;  ///< and drop cells below this probability [-]
+  std::string spectrum;
+  double gamma = 0;
+  std::string spreading;
+  double probability_cover = 0;     ///< keep the most probable cells holding this fraction [-]
+  double min_cell_probability = 0;  ///< and drop cells below this probability [-]
   // [headings], [speeds]
-  std::vector<double> headings_deg{180.0};
+  std::vector<double> headings_deg;           ///< [deg]
   std::vector<double> heading_probabilities;  ///< empty: uniform
-  std::vector<double> speeds{0.0};            ///< [m/s]
+  std::vector<double> speeds;                 ///< [m/s]
   std::vector<double> speed_probabilities;    ///< empty: uniform
   // [simulation]
-  double duration = 1200, dt = 0.05, ramp = 20, transient = 30, repeat_period = 0, energy_fraction = 0.999;
-  std::int64_t realizations = 2;
-  std::uint64_t seed = 1;
-  bool linear = true;
+  double duration = 0, dt = 0, ramp = 0, transient = 0, repeat_period = 0;  ///< [s]
+  double energy_fraction = 0;                                              ///< [-]
+  std::int64_t realizations = 0;
+  std::uint64_t seed = 0;
+  bool linear = false;
   // [responses]
   std::vector<std::string> outputs;  ///< empty: the simulator's defaults
   std::vector<FatigueSpec> fatigue;
-  std::int64_t histogram_bins = 32;
+  std::int64_t histogram_bins = 0;
   // [statistics]
-  std::vector<std::string> fits{"gumbel"};
-  double target_duration = 10800;  ///< [s] duration of the MPM / quantiles
-  double pot_quantile = 0.9;       ///< POT/GPD threshold: this quantile of each condition's peaks [-]
+  std::vector<std::string> fits;
+  double target_duration = 0;  ///< [s] duration of the MPM / quantiles
+  double pot_quantile = 0;     ///< POT/GPD threshold: this quantile of each condition's peaks [-]
   // [long_term]
-  double life_years = 25;
-  std::vector<double> return_periods{1.0, 25.0};  ///< [years]
-  std::vector<double> probability_levels{1e-8};   ///< per peak
-  std::int64_t bootstrap = 200;
-  std::string peak_model = "weibull";
+  double life_years = 0;                   ///< [years]
+  std::vector<double> return_periods;      ///< [years]
+  std::vector<double> probability_levels;  ///< per peak
+  std::int64_t bootstrap = 0;
+  std::string peak_model;
   // [operability]
   std::vector<CriterionSpec> criteria;
   // [storage]
-  double series_budget_mb = 512;  ///< disk budget of saved series [MB]
+  double series_budget_mb = 0;  ///< disk budget of saved series [MB]
 
   /// The repeat period actually used: repeat_period, or the duration rounded up when 0 [s].
   [[nodiscard]] double repeat() const { return repeat_period > 0 ? repeat_period : duration; }
