@@ -81,24 +81,21 @@ std::vector<SpectralReferenceRow> ResultsReader::spectral_references() {
   return out;
 }
 
-std::vector<StatisticRow> ResultsReader::done_statistics(std::int64_t condition) {
-  std::vector<StatisticRow> out;
+void ResultsReader::done_statistics(std::int64_t condition, const std::function<void(const StatisticRow&)>& each) {
   statistics_.reset();
   statistics_.bind(1, condition);
   while (statistics_.step()) {
-    out.push_back({statistics_.column_text(0), statistics_.column_double(1), statistics_.column_double(2),
-                   statistics_.column_double(3), statistics_.column_double(4), statistics_.column_double(5),
-                   statistics_.column_double(6), statistics_.column_int(7), statistics_.column_double(8)});
+    each({statistics_.column_text(0), statistics_.column_double(1), statistics_.column_double(2),
+          statistics_.column_double(3), statistics_.column_double(4), statistics_.column_double(5),
+          statistics_.column_double(6), statistics_.column_int(7), statistics_.column_double(8)});
   }
-  return out;
 }
 
-std::vector<std::vector<double>> ResultsReader::done_peaks(std::int64_t condition, const std::string& response) {
-  std::vector<std::vector<double>> out;
+void ResultsReader::done_peaks(std::int64_t condition, const std::string& response,
+                               const std::function<void(const std::vector<double>&)>& each) {
   peaks_.reset();
   peaks_.bind(1, condition).bind(2, response);
-  while (peaks_.step()) out.push_back(detail::from_blob(peaks_.column_blob(0)));
-  return out;
+  while (peaks_.step()) each(detail::from_blob(peaks_.column_blob(0)));
 }
 
 }  // namespace seaway::db

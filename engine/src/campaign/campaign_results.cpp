@@ -107,18 +107,18 @@ std::vector<ConditionData> read_conditions(db::ResultsReader& reader) {
 // The statistics of the done realizations of one condition (not their histograms), in key order.
 ConditionStatistics read_statistics(db::ResultsReader& reader, std::int64_t condition) {
   ConditionStatistics out;
-  for (const auto& row : reader.done_statistics(condition)) {
+  reader.done_statistics(condition, [&](const db::StatisticRow& row) {
     auto& s = out[row.response];
     s.max.push_back(row.max), s.min.push_back(row.min), s.std_dev.push_back(row.std_dev);
     s.upcrossings.push_back(row.upcrossings), s.damage.push_back(row.damage);
-  }
+  });
   return out;
 }
 
 // The peaks of one condition and response, per done realization in key order.
 results::ConditionPeaks read_peaks(db::ResultsReader& reader, std::int64_t condition, const std::string& response) {
   results::ConditionPeaks out;
-  for (const auto& values : reader.done_peaks(condition, response)) out.add(values);
+  reader.done_peaks(condition, response, [&](const std::vector<double>& values) { out.add(values); });
   return out;
 }
 

@@ -2,9 +2,10 @@
 /// \file
 /// What the results step reads from a campaign database (docs/db_schema.md), as plain rows: the conditions with
 /// their done counts, the spectral references, and per condition the statistics and peaks of the done
-/// realizations. The reader streams: it holds one condition's rows at a time.
+/// realizations. The reader streams: it holds one row at a time.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -48,11 +49,13 @@ class ResultsReader {
   [[nodiscard]] std::vector<ConditionSummaryRow> conditions();
   /// Every row of spectral_references.
   [[nodiscard]] std::vector<SpectralReferenceRow> spectral_references();
-  /// The statistics of the done realizations of `condition`, ordered by (realization, response).
-  [[nodiscard]] std::vector<StatisticRow> done_statistics(std::int64_t condition);
-  /// The peaks of `response` in each done realization of `condition` that stored them, in realization order
-  /// (an empty vector for a realization whose response has no peaks).
-  [[nodiscard]] std::vector<std::vector<double>> done_peaks(std::int64_t condition, const std::string& response);
+  /// Calls `each` with every statistics row of the done realizations of `condition`, ordered by (realization,
+  /// response); one row is held at a time.
+  void done_statistics(std::int64_t condition, const std::function<void(const StatisticRow&)>& each);
+  /// Calls `each` with the peaks of `response` in every done realization of `condition` that stored them, in
+  /// realization order (empty for a realization whose response has no peaks); one realization's peaks at a time.
+  void done_peaks(std::int64_t condition, const std::string& response,
+                  const std::function<void(const std::vector<double>&)>& each);
 
  private:
   Connection& connection_;
