@@ -22,13 +22,17 @@ struct ReportTitle {
 const std::vector<ReportTitle>& report_titles() {
   static const std::vector<ReportTitle> titles{
       {"summary", "Campaign"},
-      {"conditions", "Per condition and response: Monte Carlo (mean over realizations, standard error) and spectral (linear) "
+      {"conditions",
+       "Per condition and response: Monte Carlo (mean over realizations, standard error) and spectral (linear) "
        "references: RMS, expected record maximum (Rice), damage per record (narrow band, Dirlik)"},
-      {"fits", "Fits per condition: Gumbel, GEV of the realization maxima, GPD of the peaks over threshold; level_target "
+      {"fits",
+       "Fits per condition: Gumbel, GEV of the realization maxima, GPD of the peaks over threshold; level_target "
        "is exceeded once in statistics.target_duration, next to the spectral Rayleigh most probable maximum"},
       {"events", "Slamming and green water per condition: events per cycle and per hour, Monte Carlo and spectral"},
-      {"events_by_heading", "Slamming and green water per heading and speed: events per hour weighted over the sea states"},
-      {"events_long_term", "Slamming and green water long term over the scatter diagram x headings x speeds (bootstrap standard error "
+      {"events_by_heading",
+       "Slamming and green water per heading and speed: events per hour weighted over the sea states"},
+      {"events_long_term",
+       "Slamming and green water long term over the scatter diagram x headings x speeds (bootstrap standard error "
        "and 95 % interval)"},
       {"long_term", "Long-term results (bootstrap standard error and 95 % interval)"},
       {"operability_limits", "Limiting Hs per heading, speed and period column"},

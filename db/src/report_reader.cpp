@@ -13,7 +13,7 @@ struct ReportQuery {
   const char* sql;
 };
 
-// Every table of the report, as SQL over the schema of docs/db_schema.md.
+// Every table of the report, as SQL over the schema of docs/db_schema.md (a table of queries: as long as the report).
 const std::vector<ReportQuery>& report_queries() {
   static const std::vector<ReportQuery> queries{
       {"summary",

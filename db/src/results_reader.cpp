@@ -64,8 +64,8 @@ std::vector<ConditionSummaryRow> ResultsReader::conditions() {
   }
   std::map<std::int64_t, std::size_t> index;
   for (std::size_t i = 0; i < out.size(); ++i) index[out[i].condition_id] = i;
-  auto counts =
-      connection_.prepare("SELECT condition_id, count(*) FROM realizations WHERE status = 'done' GROUP BY condition_id");
+  auto counts = connection_.prepare(
+      "SELECT condition_id, count(*) FROM realizations WHERE status = 'done' GROUP BY condition_id");
   while (counts.step()) out[index.at(counts.column_int(0))].done = counts.column_int(1);
   return out;
 }

@@ -207,11 +207,13 @@ TEST(CampaignModal, NonlinearHeadSeaRollWithoutZeroCrossingsIsAResultWithNoPeaks
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(sql_int(db, "SELECT count(*) FROM realizations WHERE status = 'done'"), 1);
   seaway::db::Connection con(db, seaway::db::OpenMode::read_only);
-  auto roll = con.prepare("SELECT max(abs(max), abs(min)), upcrossings FROM realization_statistics WHERE response = 'roll'");
+  auto roll =
+      con.prepare("SELECT max(abs(max), abs(min)), upcrossings FROM realization_statistics WHERE response = 'roll'");
   ASSERT_TRUE(roll.step());
   EXPECT_LT(roll.column_double(0), 1e-9);  // [rad]: round-off, against heave amplitudes of order 1 m
   EXPECT_LE(roll.column_int(1), 1);        // at most one crossing of round-off noise: no complete period
-  EXPECT_EQ(sql_int(db, "SELECT length(peaks) FROM realization_peaks WHERE response = 'roll' AND peaks IS NOT NULL"), 0);
+  EXPECT_EQ(sql_int(db, "SELECT length(peaks) FROM realization_peaks WHERE response = 'roll' AND peaks IS NOT NULL"),
+            0);
   // Heave in Tp = 8 s over 170 s of record: about 20 peaks (Tz ≈ 0.78 Tp for JONSWAP γ = 3.3).
   EXPECT_GT(sql_int(db, "SELECT length(peaks) / 8 FROM realization_peaks WHERE response = 'heave'"), 10);
   // The report of the campaign prints (the results step takes a response without peaks).

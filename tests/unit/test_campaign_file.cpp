@@ -31,9 +31,10 @@ TEST(CampaignFile, DocsHoldTheCurrentKeyTable) {
 }
 
 TEST(CampaignFile, CoverKeepsTheMostProbableCellsAndReportsTheRest) {
-  const std::string text = "[vessel]\nwamit = \"x\"\nmass_file = \"y\"\n[seas]\nscatter = \"" + iacs +
-                           "\"\nprobability_cover = 0.95\n[headings]\nvalues = [90, 135, 180]\nprobabilities = [1, 1, 2]\n"
-                           "[speeds]\nvalues = [0, 5]\n";
+  const std::string text =
+      "[vessel]\nwamit = \"x\"\nmass_file = \"y\"\n[seas]\nscatter = \"" + iacs +
+      "\"\nprobability_cover = 0.95\n[headings]\nvalues = [90, 135, 180]\nprobabilities = [1, 1, 2]\n"
+      "[speeds]\nvalues = [0, 5]\n";
   const auto spec = seaway::engine::parse_campaign(text, "test.toml", "");
   EXPECT_EQ(spec.duration, 1200.0);  // the documented defaults
   EXPECT_EQ(spec.realizations, 2);
@@ -93,10 +94,18 @@ std::vector<std::string> values(const std::vector<double>& v) {
   }
   return out;
 }
-std::vector<std::string> values(double v) { return values(std::vector<double>{v}); }
-std::vector<std::string> values(const std::vector<std::string>& v) { return v; }
-std::vector<std::string> values(const std::string& v) { return {v}; }
-std::vector<std::string> values(bool v) { return {v ? "true" : "false"}; }
+std::vector<std::string> values(double v) {
+  return values(std::vector<double>{v});
+}
+std::vector<std::string> values(const std::vector<std::string>& v) {
+  return v;
+}
+std::vector<std::string> values(const std::string& v) {
+  return {v};
+}
+std::vector<std::string> values(bool v) {
+  return {v ? "true" : "false"};
+}
 
 // Two value lists equal: numbers by value, anything else as text.
 void expect_same_values(const std::vector<std::string>& documented, const std::vector<std::string>& applied,

@@ -10,13 +10,13 @@
 #include <numeric>
 #include <sstream>
 
+#include "../vessel/vessel_file_table.hpp"
 #include "campaign_key_table.hpp"
 #include "seaway/engine/campaign/campaign.hpp"
 #include "seaway/kernels/error.hpp"
 #include "seaway/spectra/scatter_diagram.hpp"
 #include "seaway/spectra/spectral_moments.hpp"
 #include "seaway/spectra/spectrum_factory.hpp"
-#include "../vessel/vessel_file_table.hpp"
 
 namespace seaway::engine {
 

@@ -1,6 +1,5 @@
 // The campaign key table (campaign_key_table.hpp, campaign.hpp): every key with the field it sets, its unit, its
 // typed default, its description and its range; the documented rows and the Markdown table are written from it.
-#include <cstdlib>
 #include <type_traits>
 
 #include "campaign_key_table.hpp"
@@ -109,6 +108,7 @@ using S = SeaStateSpec;
 using F = FatigueSpec;
 using K = CriterionSpec;
 
+// Every key in documentation order: one row per key, so this is as long as the table, not a sequence of steps.
 std::vector<KeyRow> make_key_rows() {
   return {
       key("name", &C::name, "-", "campaign", "a name for reports"),
@@ -147,8 +147,8 @@ std::vector<KeyRow> make_key_rows() {
       key("simulation.dt", &C::dt, "s", 0.05, "time step", 0, false, 10),
       key("simulation.ramp", &C::ramp, "s", 20, "ramp-in time of the sea", 0, false, 1e5),
       key("simulation.transient", &C::transient, "s", 30, "time left out of the statistics", 0, true, 1e6),
-      key("simulation.repeat_period", &C::repeat_period, "s", 0,
-          "T_repeat of the sea discretisation (0: the duration)", 0, true, 1e7),
+      key("simulation.repeat_period", &C::repeat_period, "s", 0, "T_repeat of the sea discretisation (0: the duration)",
+          0, true, 1e7),
       key("simulation.energy_fraction", &C::energy_fraction, "-", 0.999, "fraction of m0 kept by the discretisation",
           0.5, true, 1, false),
       key("simulation.realizations", &C::realizations, "-", 2, "realizations per condition", 1, true, 1e6),

@@ -7,10 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <compare>
 #include <map>
 #include <numbers>
 #include <numeric>
-#include <compare>
 
 #include "campaign_long_term.hpp"
 #include "seaway/db/results_reader.hpp"
@@ -125,7 +125,7 @@ results::ConditionPeaks read_peaks(db::ResultsReader& reader, std::int64_t condi
 References read_references(db::ResultsReader& reader) {
   References out;
   for (const auto& row : reader.spectral_references()) {
-    out[{row.condition_id, row.response}] = {row.m0,  row.m2, row.m4, row.nu0, row.damage_narrow_band,
+    out[{row.condition_id, row.response}] = {row.m0,           row.m2, row.m4, row.nu0, row.damage_narrow_band,
                                              row.damage_dirlik};
   }
   return out;

@@ -17,10 +17,10 @@ namespace seaway::db {
 /// the number of its done realizations.
 struct ConditionSummaryRow {
   std::int64_t condition_id = 0;
-  double hs = 0, tz = 0, tp = 0;                       ///< [m], [s], [s]
-  double heading_deg = 0;                              ///< [deg]
-  double speed_mps = 0;                                ///< [m/s]
-  double probability = 0;                              ///< [-]
+  double hs = 0, tz = 0, tp = 0;  ///< [m], [s], [s]
+  double heading_deg = 0;         ///< [deg]
+  double speed_mps = 0;           ///< [m/s]
+  double probability = 0;         ///< [-]
   std::int64_t cell = -1, hs_index = -1, period_index = -1;
   std::int64_t done = 0;  ///< realizations with status done
 };
