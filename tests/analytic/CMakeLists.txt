@@ -9,6 +9,7 @@ seaway_add_test(test_frank_close_fit LABEL analytic SOURCES test_frank_close_fit
 seaway_add_test(test_hydrostatics LABEL analytic SOURCES test_hydrostatics.cpp LIBS seaway::engine)
 seaway_add_test(test_strip_theory LABEL analytic SOURCES test_strip_theory.cpp LIBS seaway::engine)
 seaway_add_test(test_sectional_loads LABEL analytic SOURCES test_sectional_loads.cpp LIBS seaway::engine)
+seaway_add_test(test_sectional_loads_cut_face LABEL analytic SOURCES test_sectional_loads_cut_face.cpp LIBS seaway::engine)
 seaway_add_test(test_spectral_fatigue LABEL analytic SOURCES test_spectral_fatigue.cpp LIBS seaway::kernels)
 seaway_add_test(test_extreme_coverage LABEL analytic SOURCES test_extreme_coverage.cpp LIBS seaway::kernels)
 seaway_add_test(test_long_term LABEL analytic SOURCES test_long_term.cpp LIBS seaway::kernels)

@@ -27,6 +27,11 @@ struct ForwardIntegral {
     }
     return 0.0;
   }
+  /// f at the cut when the cut lies strictly inside the hull, else 0 (at an end station the section is the
+  /// wetted end face itself, not a cut).
+  [[nodiscard]] Complex on_cut_face(const Density& f) const {
+    return cut > x.front() && cut < x.back() ? at_cut(f) : Complex{};
+  }
   /// I[f] = ∫_{cut} f dx (trapezoidal, the cut a node).
   [[nodiscard]] Complex integral(const Density& f) const {
     Complex sum{};
@@ -58,6 +63,7 @@ struct Densities {
   Density surge_radiation, viscous_roll, heave_restoring, roll_restoring, pitch_restoring;
   std::array<Density, 3> froude_krylov, diffraction, diffraction_g;  // sway, heave, roll
   Density surge_fk_moment;
+  Density cut_face;  // ∫∫ p z dA of the wave and hydrostatic pressure over the section area
 };
 
 Densities densities(const StripModel& model, const Vessel& vessel, const WeightDistribution& weights,
@@ -76,7 +82,7 @@ Densities densities(const StripModel& model, const Vessel& vessel, const WeightD
   Densities d;
   auto sized = [n](Density& v) { v.assign(n, Complex{}); };
   for (auto* v : {&d.roll_inertia, &d.yaw_inertia, &d.surge_inertia_moment, &d.surge_radiation, &d.viscous_roll,
-                  &d.heave_restoring, &d.roll_restoring, &d.pitch_restoring, &d.surge_fk_moment}) {
+                  &d.heave_restoring, &d.roll_restoring, &d.pitch_restoring, &d.surge_fk_moment, &d.cut_face}) {
     sized(*v);
   }
   for (int j = 0; j < 3; ++j) {
@@ -101,6 +107,12 @@ Densities densities(const StripModel& model, const Vessel& vessel, const WeightD
     d.roll_restoring[i] = -(rho_g * (2.0 / 3.0 * half * half * half + area_moment) - mi * model.g() * m.zg) * X(3);
     d.pitch_restoring[i] = -(rho_g * area_moment - mi * model.g() * m.zg) * X(4);
     d.surge_fk_moment[i] = exc.surge_moment[i];
+    // The pressure a cut face at the station would see: the wave's ρ g e^{kz} and the hydrostatic change
+    // −ρ g (X3 − x X5) (the roll part ∫∫ y z dA vanishes on a symmetric section), with the same quadrature.
+    if (!model.wetted()[i].points.empty()) {
+      const double static_moment = section_pressure_moment(model.wetted()[i], 0.0, 0.0);
+      d.cut_face[i] = exc.cut_face_moment[i] - rho_g * static_moment * (X(2) - xi * X(4));
+    }
     for (int j = 0; j < 3; ++j) {
       d.froude_krylov[j][i] = exc.froude_krylov[i][static_cast<std::size_t>(j)];
       d.diffraction[j][i] = exc.diffraction[i][static_cast<std::size_t>(j)];
@@ -143,7 +155,10 @@ SectionalLoad load_at(const Densities& d, const std::vector<double>& x, double c
   const Complex inertia_y = f.integral(d.surge_inertia_moment) - f.lever(d.inertia[2]);
   const Complex external_y =
       f.integral(d.surge_fk_moment) + f.integral(d.pitch_restoring) - (moment[1] + f.lever(d.heave_restoring));
-  load.vertical_bending = inertia_y - external_y;
+  // The hull forward of the cut is wetted, the cut face is not: the z n1 pressure terms above are volume
+  // integrals of the pressure gradient (the global equations' form), which count the pressure on the cut face
+  // as if it were wetted; its moment ∫∫ p z dA is taken back out (docs/strip_theory.md "Sectional loads").
+  load.vertical_bending = inertia_y - external_y + f.on_cut_face(d.cut_face);
   load.horizontal_bending = f.lever(d.inertia[1]) + f.integral(d.yaw_inertia) - moment[0];
   return load;
 }

@@ -203,6 +203,44 @@ StripCoefficients StripModel::coefficients(double omega_e, double speed) const {
   return coefficients(sections(omega_e), omega_e, speed);
 }
 
+SectionWaveIntegrals section_wave_integrals(const SectionContour& wetted, double k, double sin_beta) {
+  const auto& pts = wetted.points;
+  const double s = sin_beta;
+  Complex area_integral{}, area_moment{};
+  for (std::size_t q = 1; q < pts.size(); ++q) {
+    auto strip = [&](const ContourPoint& pt) {
+      const double width = std::abs(k * s) > 1e-12 ? 2.0 * std::sin(k * s * pt.y) / (k * s) : 2.0 * pt.y;
+      return std::exp(k * pt.z) * width;
+    };
+    area_integral += 0.5 * (pts[q].z - pts[q - 1].z) * (strip(pts[q]) + strip(pts[q - 1]));
+    area_moment += 0.5 * (pts[q].z - pts[q - 1].z) * (pts[q].z * strip(pts[q]) + pts[q - 1].z * strip(pts[q - 1]));
+  }
+  return {area_integral, area_moment};
+}
+
+double section_pressure_moment(const SectionContour& wetted, double k, double sin_beta) {
+  // 4-point Gauss–Legendre on [−1, 1] (Abramowitz & Stegun 25.4.30).
+  constexpr std::array<double, 4> node{-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
+                                       0.8611363115940526};
+  constexpr std::array<double, 4> weight{0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
+                                         0.3478548451374538};
+  const double a = k * sin_beta;
+  const auto& pts = wetted.points;
+  double sum = 0.0;
+  for (std::size_t q = 1; q < pts.size(); ++q) {
+    const double dz = pts[q].z - pts[q - 1].z;
+    if (dz == 0.0) continue;  // horizontal piece: no area
+    for (std::size_t g = 0; g < node.size(); ++g) {
+      const double t = 0.5 * (1.0 + node[g]);
+      const double y = pts[q - 1].y + t * (pts[q].y - pts[q - 1].y);
+      const double z = pts[q - 1].z + t * dz;
+      const double width = std::abs(a) > 1e-12 ? 2.0 * std::sin(a * y) / a : 2.0 * y;  // ∫ cos(a y) dy over ±y
+      sum += 0.5 * weight[g] * dz * z * std::exp(k * z) * width;
+    }
+  }
+  return sum;
+}
+
 StationExcitation StripModel::station_excitation(const std::vector<SectionSolution>& sections, double omega,
                                                  double beta, double speed) const {
   const double k = omega * omega / g_;
@@ -220,6 +258,7 @@ StationExcitation StripModel::station_excitation(const std::vector<SectionSoluti
   dif.resize(n);
   surge_fk.assign(n, 0.0);
   surge_fk_moment.assign(n, 0.0);
+  out.cut_face_moment.assign(n, 0.0);
   for (std::size_t idx = 0; idx < n; ++idx) {
     fk[idx] = dif[idx] = {Complex{}, Complex{}, Complex{}};
     if (solver_of_station_[idx] < 0) continue;
@@ -239,20 +278,12 @@ StationExcitation StripModel::station_excitation(const std::vector<SectionSoluti
       }
     }
     // Surge: F1 = −∫_V ∂p0/∂x dV = i k cos β ρ g ∫ e^{−ikx cos β} ∫∫ e^{kz} cos(k y sin β) dA dx.
-    const auto& pts = wetted_[idx].points;
-    Complex area_integral{}, area_moment{};
-    for (std::size_t q = 1; q < pts.size(); ++q) {
-      auto strip = [&](const ContourPoint& pt) {
-        const double width = std::abs(k * s) > 1e-12 ? 2.0 * std::sin(k * s * pt.y) / (k * s) : 2.0 * pt.y;
-        return std::exp(k * pt.z) * width;
-      };
-      area_integral += 0.5 * (pts[q].z - pts[q - 1].z) * (strip(pts[q]) + strip(pts[q - 1]));
-      area_moment += 0.5 * (pts[q].z - pts[q - 1].z) * (pts[q].z * strip(pts[q]) + pts[q - 1].z * strip(pts[q - 1]));
-    }
+    const auto [area_integral, area_moment] = section_wave_integrals(wetted_[idx], k, s);
     surge_fk[idx] = Complex(0.0, k * c) * rho_ * g_ * area_integral * phase;
     // The z n1 part of the pitch normal n5 = z n1 − x n3: −∮ p0 z n1 dS = i k cos β ∫_V z p0 dV. It balances
     // the surge-pitch inertia coupling m z_G in long waves.
     surge_fk_moment[idx] = Complex(0.0, k * c) * rho_ * g_ * area_moment * phase;
+    out.cut_face_moment[idx] = rho_ * g_ * section_pressure_moment(wetted_[idx], k, s) * phase;
   }
   return out;
 }

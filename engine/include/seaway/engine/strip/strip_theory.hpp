@@ -63,7 +63,24 @@ struct StationExcitation {
   std::vector<std::array<std::complex<double>, 3>> diffraction;    ///< iω_e G_j(x), G_j = ρ∫φ_D n_j dl
   std::vector<std::complex<double>> surge;                         ///< surge FK [N/m per m]
   std::vector<std::complex<double>> surge_moment;  ///< its z-moment ∫∫ z (−∂p0/∂x) dA [N per m]
+  /// The z-moment of the wave pressure over the section area, ∫∫ z p0 dA [N·m per m]: what the pressure
+  /// would do on a cut face at the station (docs/strip_theory.md "Sectional loads").
+  std::vector<std::complex<double>> cut_face_moment;
 };
+
+/// Integrals of e^{kz} cos(k y sin β) over the wetted section area (both halves), by the trapezoidal rule on
+/// the half contour: `area` = ∫∫ e^{kz} cos(ky sin β) dA [m²], `moment` = ∫∫ z e^{kz} cos(ky sin β) dA [m³]
+/// (k = 0: the area and its first moment about the waterline, A z_B).
+struct SectionWaveIntegrals {
+  std::complex<double> area;
+  std::complex<double> moment;
+};
+[[nodiscard]] SectionWaveIntegrals section_wave_integrals(const SectionContour& wetted, double k, double sin_beta);
+
+/// ∫∫ z e^{kz} cos(k y sin β) dA over the wetted section area (both halves), by 4-point Gauss–Legendre on each
+/// straight piece of the half contour (y linear in z there): exact to round-off for the static moment (k = 0)
+/// and for wall-sided pieces to O((k Δz)⁸) [m³]. The cut-face pressure moment of the sectional loads.
+[[nodiscard]] double section_pressure_moment(const SectionContour& wetted, double k, double sin_beta);
 
 /// The strip model of one vessel: a close-fit solver per immersed station.
 class StripModel {
