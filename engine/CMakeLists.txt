@@ -10,6 +10,7 @@ seaway_add_library(engine SOURCES
   src/database/memory_kernel_set.cpp
   src/vessel/offsets_table.cpp
   src/geometry/section_contour.cpp
+  src/geometry/polygon_clip.cpp
   src/strip/sectional_loads.cpp
   src/strip/strip_theory.cpp
   src/vessel/vessel_file.cpp

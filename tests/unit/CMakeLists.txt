@@ -22,3 +22,4 @@ seaway_add_test(test_simulate_cli LABEL unit SOURCES test_simulate_cli.cpp LIBS 
 seaway_add_test(test_fatigue_cli LABEL unit SOURCES test_fatigue_cli.cpp)
 seaway_add_test(test_campaign_file LABEL unit SOURCES test_campaign_file.cpp LIBS seaway::engine)
 seaway_add_test(test_series_convolution LABEL unit SOURCES test_series_convolution.cpp LIBS seaway::kernels)
+seaway_add_test(test_polygon_clip LABEL unit SOURCES test_polygon_clip.cpp LIBS seaway::engine)

@@ -46,32 +46,6 @@ std::vector<Eigen::Vector2d> section_polygon(const SectionContour& contour) {
   return polygon;  // closed implicitly by the deck line
 }
 
-AreaProperties clipped_area(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& normal, double level) {
-  // Sutherland-Hodgman against one half-plane, then the shoelace formulas.
-  std::vector<Eigen::Vector2d> kept;
-  const std::size_t n = polygon.size();
-  for (std::size_t idx = 0; idx < n; ++idx) {
-    const Eigen::Vector2d& a = polygon[idx];
-    const Eigen::Vector2d& b = polygon[(idx + 1) % n];
-    const double da = normal.dot(a) - level, db = normal.dot(b) - level;
-    if (da <= 0.0) kept.push_back(a);
-    if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0)) kept.push_back(a + (b - a) * (da / (da - db)));
-  }
-  AreaProperties out;
-  double twice_area = 0.0;
-  Eigen::Vector2d moment = Eigen::Vector2d::Zero();
-  for (std::size_t idx = 0; idx < kept.size(); ++idx) {
-    const Eigen::Vector2d& a = kept[idx];
-    const Eigen::Vector2d& b = kept[(idx + 1) % kept.size()];
-    const double cross = a.x() * b.y() - b.x() * a.y();
-    twice_area += cross;
-    moment += cross * (a + b);
-  }
-  out.area = 0.5 * twice_area;
-  if (out.area != 0.0) out.centroid = moment / (3.0 * twice_area);
-  return out;
-}
-
 Hydrostatics compute_hydrostatics(const Hull& hull, double kg) {
   Hydrostatics h;
   const Eigen::Vector2d up(0.0, 1.0);

@@ -13,31 +13,6 @@
 
 namespace seaway::engine {
 
-ClippedSection clip_section(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& normal, double level) {
-  std::vector<Eigen::Vector2d> kept;
-  kept.reserve(polygon.size() + 2);
-  for (std::size_t k = 0; k < polygon.size(); ++k) {
-    const Eigen::Vector2d& a = polygon[k];
-    const Eigen::Vector2d& b = polygon[(k + 1) % polygon.size()];
-    const double da = normal.dot(a) - level, db = normal.dot(b) - level;
-    if (da <= 0) kept.push_back(a);
-    if ((da < 0 && db > 0) || (da > 0 && db < 0)) kept.push_back(a + (b - a) * (da / (da - db)));
-  }
-  ClippedSection out;
-  double twice_area = 0;
-  Eigen::Vector2d moment = Eigen::Vector2d::Zero();
-  for (std::size_t k = 0; k < kept.size(); ++k) {
-    const Eigen::Vector2d& a = kept[k];
-    const Eigen::Vector2d& b = kept[(k + 1) % kept.size()];
-    const double cross = a.x() * b.y() - b.x() * a.y();
-    twice_area += cross;
-    moment += cross * (a + b);
-  }
-  out.area = 0.5 * twice_area;
-  if (out.area > 0) out.centroid = moment / (3.0 * twice_area);
-  return out;
-}
-
 StationHydrostatics::StationHydrostatics(const Hull& hull, double rho, double g) : rho_(rho), g_(g) {
   if (hull.stations.size() < 2) throw std::invalid_argument("StationHydrostatics: needs two stations");
   for (const auto& station : hull.stations) {

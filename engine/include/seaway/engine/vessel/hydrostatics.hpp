@@ -7,22 +7,13 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "seaway/engine/geometry/polygon_clip.hpp"
 #include "seaway/engine/vessel/hull.hpp"
 
 namespace seaway::engine {
 
-/// Area and centroid of a plane region.
-struct AreaProperties {
-  double area = 0.0;                                   ///< [m²]
-  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();  ///< (y, z) [m]
-};
-
 /// The closed full section (both sides, closed by the deck) of a half contour, counter-clockwise, (y, z) [m].
 [[nodiscard]] std::vector<Eigen::Vector2d> section_polygon(const SectionContour& contour);
-
-/// Area and centroid of the part of `polygon` where normal·p ≤ level (exact for polygons).
-[[nodiscard]] AreaProperties clipped_area(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& normal,
-                                          double level);
 
 /// Upright hydrostatics at the hull's calm waterline z = 0, with the centre of gravity at height `kg` above
 /// the lowest keel point.

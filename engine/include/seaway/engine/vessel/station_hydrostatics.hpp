@@ -14,8 +14,9 @@
 #include <functional>
 #include <vector>
 
-#include "seaway/engine/vessel/hull.hpp"
+#include "seaway/engine/geometry/polygon_clip.hpp"
 #include "seaway/engine/geometry/rigid_body.hpp"
+#include "seaway/engine/vessel/hull.hpp"
 
 namespace seaway::engine {
 
@@ -90,14 +91,13 @@ class StationHydrostatics {
   double rho_, g_;
 };
 
-/// Area [m²] and centroid (y, z) [m] of the part of a closed polygon where n·p ≤ level
-/// (Sutherland–Hodgman clip against one half-plane, then the shoelace formula).
-struct ClippedSection {
-  double area = 0;
-  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-};
-[[nodiscard]] ClippedSection clip_section(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& normal,
-                                          double level);
+/// Area [m²] and centroid (y, z) [m] of the part of a closed polygon where n·p ≤ level: the geometry layer's
+/// clipper (geometry/polygon_clip.hpp) under the name the time-domain code uses.
+using ClippedSection = AreaProperties;
+[[nodiscard]] inline ClippedSection clip_section(const std::vector<Eigen::Vector2d>& polygon,
+                                                 const Eigen::Vector2d& normal, double level) {
+  return clipped_area(polygon, normal, level);
+}
 
 /// A floating body's static equilibrium at a prescribed heel under the station buoyancy and its weight.
 struct StaticEquilibrium {
