@@ -19,7 +19,9 @@
 #include <complex>
 #include <numbers>
 
+#include "seaway/engine/modal/modal_model.hpp"
 #include "seaway/engine/strip/sectional_loads.hpp"
+#include "wigley_fixture.hpp"
 
 namespace {
 
@@ -94,6 +96,47 @@ TEST_F(BoxBargeInLongWaves, NoLoadsAtTheEnds) {
   const double scale = vessel.rho * vessel.g * barge.beam * std::pow(barge.draft, 3) / 3.0 * k;
   EXPECT_LT(std::abs(r.loads[0].vertical_bending) / scale, 1e-8);
   EXPECT_LT(std::abs(r.loads[1].vertical_bending) / scale, 1e-8);
+}
+
+TEST_F(BoxBargeInLongWaves, ModalTwinHasTheSameEndPressureMoment) {
+  // The modal model's frequency-domain twin forms its cut loads from its own station densities (the default
+  // weight distribution, uniform here: kyy is the uniform mass's by the trapezoidal rule).
+  Vessel v = vessel;
+  v.cuts = {-0.3 * barge.length, 0.0, 0.35 * barge.length};
+  const ModalSections modal(v, {});
+  const double reference = vessel.rho * vessel.g * barge.beam * std::pow(barge.draft, 3) / 3.0;
+  const double k = 0.002 / barge.length;
+  auto at = [&](double kk, std::size_t c) {
+    return modal.response(std::sqrt(kk * vessel.g), pi, 0.0).loads[c][3];
+  };
+  for (std::size_t c = 0; c < v.cuts.size(); ++c) {
+    const Complex a = 2.0 * at(k, c) / k - at(2.0 * k, c) / (2.0 * k);
+    EXPECT_NEAR(a.real() / reference, 1.0, 0.005) << "cut " << v.cuts[c];
+    EXPECT_LT(std::abs(a.imag()) / reference, 0.005) << "cut " << v.cuts[c];
+  }
+}
+
+TEST(CutFaceMoment, StfAndModalTwinAgreeOnWigleyThree) {
+  // Same stations, mass and definition: in head seas at U = 0 the twin's VBM is STF's to the projection of its
+  // diffraction (1.7 % of the peak at most here; the cut-face moment itself is 3.5 % of it).
+  auto spec = seaway::test::wigley_spec(0.05);
+  spec.wigley = journee_wigley(3);  // examples/wigley3.toml
+  Vessel v = build_vessel(spec);
+  v.cuts = {-0.75, 0.0, 0.75};
+  const StripModel model(v, StripOptions{});
+  const auto weights = default_weight_distribution(model.x(), v.mass);
+  const ModalSections modal(v, {});
+  for (const double beta : {pi}) {
+    for (const double omega : {4.5, 5.0, 5.5}) {
+      const auto stf = sectional_loads(model, v, weights, v.cuts, omega, beta, 0.0);
+      const auto twin = modal.response(omega, beta, 0.0);
+      const double peak = std::abs(stf.loads[1].vertical_bending);
+      for (std::size_t c = 0; c < v.cuts.size(); ++c) {
+        EXPECT_LT(std::abs(twin.loads[c][3] - stf.loads[c].vertical_bending) / peak, 0.02)
+            << "beta " << beta << " omega " << omega << " cut " << v.cuts[c];
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -36,7 +36,9 @@ namespace seaway::engine::modal_detail {
 //  8     external pitch moment about the station point from z levers (surge FK moment, pitch restoring)
 //  9..11 P = −ρ∫φ_s n dl of sway, heave, roll (forward-speed terms)
 //  12    external surge force
-inline constexpr std::size_t kDensity = 13;
+//  13    cut-face moment ∫∫ p z dA of the wave and hydrostatic pressure over the station's section (body axes):
+//        what a cut at the station takes back out of 8 (docs/strip_theory.md "Sectional loads")
+inline constexpr std::size_t kDensity = 14;
 template <typename T>
 using Density = std::array<T, kDensity>;
 
@@ -58,7 +60,9 @@ std::array<T, 6> global_force(const std::vector<ModalStation>& st, const std::ve
 }
 
 // The five loads (vsf, hsf, tm, vbm, hbm) at cut c: inertia of the part forward of the cut minus the external
-// forces on it, moments about the cut point on the waterline; the U terms of the integrated −U ∂x pressure.
+// forces on its wetted hull, moments about the cut point on the waterline; the U terms of the integrated −U ∂x
+// pressure. The z n1 pressure moments (density 8) are volume integrals, which count the cut face as wetted: its
+// moment (density 13, interpolated to the cut; zero for a cut at or beyond an end) is added back.
 template <typename T>
 std::array<T, 5> cut_loads(const ModalSections& s, std::size_t c, const std::vector<Density<T>>& d, double u) {
   const auto& st = s.stations();
@@ -73,7 +77,7 @@ std::array<T, 5> cut_loads(const ModalSections& s, std::size_t c, const std::vec
     out[0] += w * (v[2] - v[6]) + a * u * v[10];
     out[1] += w * (v[1] - v[5]) + a * u * v[9];
     out[2] += w * (v[3] - v[7]) + a * u * v[11];
-    out[3] += w * (zg * v[0] - lever * v[2] - v[8] + lever * v[6] - u * v[10]);
+    out[3] += w * (zg * v[0] - lever * v[2] - v[8] + lever * v[6] - u * v[10]) + a * v[13];
     out[4] += w * (lever * v[1] + v[4] - lever * v[5] + u * v[9]);
   }
   return out;

@@ -199,6 +199,11 @@ ModalSections::ModalSections(const Vessel& vessel, const ModalOptions& options)
   }
 }
 
+double ModalSections::cut_face_area_moment(std::size_t k) const {
+  const auto& wetted = strip_.wetted()[k];
+  return wetted.points.empty() ? 0.0 : section_pressure_moment(wetted, 0.0, 0.0);
+}
+
 Matrix6d ModalSections::restraint_stiffness(double speed) const {
   Matrix6d k = restraint_k_;
   if (restraint_k_(5, 5) > 0.0) {
@@ -307,6 +312,7 @@ StationWave ModalSections::wave(std::size_t k, double omega, double beta) const 
   }
   out.surge = Complex(0.0, kw * cb) * rho * g * area_integral * phase;
   out.surge_moment = Complex(0.0, kw * cb) * rho * g * area_moment * phase;
+  out.cut_face = rho * g * section_pressure_moment(strip_.wetted()[k], kw, sb) * phase;
   return out;
 }
 
@@ -383,6 +389,8 @@ ModalResponse ModalSections::response(double omega, double beta, double speed, b
   }
   const auto& m = vessel_.mass;
   const double b44_speed = roll_damping(speed).linear;  // B1 at this speed (Ikeda's lift and speed factors)
+  std::vector<double> face(n);
+  for (std::size_t k = 0; k < n; ++k) face[k] = cut_face_area_moment(k);
   // The station densities of a motion X (η̇ = iω X, η̈ = −ω² X) plus, with `wave`, the wave forces.
   auto densities = [&](const Vector6cd& xm, bool with_wave) {
     std::vector<Density<Complex>> d(n);
@@ -409,12 +417,14 @@ ModalResponse ModalSections::response(double omega, double beta, double speed, b
              iw * b44_speed * s.mass / m.mass * xm(3);
       v[8] = -(rho * g * s.area * s.zb - s.mass * g * m.zg) * xm(4);
       v[9] = p(0), v[10] = p(1), v[11] = p(2);
+      v[13] = -rho * g * face[k] * (xm(2) - s.x * xm(4));
       if (with_wave) {
         v[5] += waves[k].froude_krylov(0);
         v[6] += waves[k].froude_krylov(1);
         v[7] += waves[k].froude_krylov(2);
         v[8] += waves[k].surge_moment;
         v[12] += waves[k].surge;
+        v[13] += waves[k].cut_face;
       }
     }
     return d;

@@ -236,6 +236,8 @@ std::vector<Complex> wave_transfer(const ModalSections& s, const std::vector<std
     v[8] = w.surge_moment;
     v[9] = p(0), v[10] = p(1), v[11] = p(2);
     v[12] = w.surge;
+    // Cut-face moment: in the nonlinear model the clipped section carries ρ g ζ ∫∫ z dA of it.
+    v[13] = linear ? w.cut_face : w.cut_face - s.strip().rho() * g * s.cut_face_area_moment(k) * w.elevation;
   }
   const auto f = modal_detail::global_force(st, d, speed);
   for (std::size_t i = 0; i < 6; ++i) out[i] = f[i];
@@ -268,6 +270,7 @@ class ModalDynamics final : public DynamicModel {
         restraint_(s.restraint_stiffness(speed)),
         memory_outputs_(memory_outputs),
         d_(s.stations().size()) {
+    for (std::size_t k = 0; k < s.stations().size(); ++k) face_.push_back(s.cut_face_area_moment(k));
     build_linear_matrix();
     recorded_.assign(s.stations().size(), {});
     hints_.resize(s.stations().size());
@@ -382,6 +385,7 @@ class ModalDynamics final : public DynamicModel {
         v[6] -= rho * g * 2.0 * b * (eta(2) - sk.x * eta(4));
         v[7] -= (rho * g * (2.0 / 3.0 * b * b * b + sk.area * sk.zb) - sk.mass * g * m.zg) * eta(3);
         v[8] -= (rho * g * sk.area * sk.zb - sk.mass * g * m.zg) * eta(4);
+        v[13] -= rho * g * face_[k] * (eta(2) - sk.x * eta(4));
         continue;
       }
       if (linear_part) continue;
@@ -398,17 +402,35 @@ class ModalDynamics final : public DynamicModel {
     double level = 0;
     modal_detail::ClipMoments moments;
   };
-  [[gnu::always_inline]] StationClip clip_station(std::size_t k, double r, const double* samples,
-                                                  const Eigen::Matrix<double, 6, 1>& eta,
-                                                  const Eigen::Matrix3d& rot) const {
+  [[gnu::always_inline]] StationClip clip_line(std::size_t k, double r, const double* samples,
+                                               const Eigen::Matrix<double, 6, 1>& eta,
+                                               const Eigen::Matrix3d& rot) const {
     const double x = s_.stations()[k].x;
     const double zeta = r * samples[k];
     const double slope = r * samples[surface_count() + k];
     StationClip out;
     out.normal = Eigen::Vector2d(rot(2, 1) - slope * rot(1, 1), rot(2, 2) - slope * rot(1, 2));
     out.level = zeta + slope * (eta(1) + rot(1, 0) * x) - eta(2) - rot(2, 0) * x;
+    return out;
+  }
+  [[gnu::always_inline]] StationClip clip_station(std::size_t k, double r, const double* samples,
+                                                  const Eigen::Matrix<double, 6, 1>& eta,
+                                                  const Eigen::Matrix3d& rot) const {
+    StationClip out = clip_line(k, r, samples, eta, rot);
     out.moments = modal_detail::clip_convex_moments(polygons_[k], out.normal, out.level, hints_[k]);
     return out;
+  }
+
+  // The cut-face moment of station k in the nonlinear model (body axes): ∫∫ p z dA over the section clipped at
+  // the local incident surface, with the pressure of the clipped hydrostatics p = ρ g (ζ + y ∂ζ/∂y − Z) =
+  // ρ g (level − n·p) (docs/strip_theory.md "Sectional loads"; the dynamic FK part is in the wave loads).
+  [[nodiscard]] double clipped_cut_face(std::size_t k, double t, std::span<const double> state) const {
+    const Eigen::Map<const Eigen::Matrix<double, 6, 1>> eta(state.data());
+    const auto j = static_cast<std::size_t>(std::llround(t / half_step_));
+    const auto line = clip_line(k, ramp_factor(t, ramp_), wave_samples(j), eta,
+                                rotation_matrix(EulerAngles(eta(3), eta(4), eta(5))));
+    const auto m = second_moments(clip_polygon(polygons_[k].points, line.normal, line.level));
+    return rho_g_ * (line.level * m.z - line.normal.x() * m.yz - line.normal.y() * m.zz);
   }
 
   // Buoyancy minus weight of station k per unit length from its clip: vertical force, roll moment about x,
@@ -618,6 +640,7 @@ class ModalDynamics final : public DynamicModel {
   Eigen::Matrix<double, 6, 12> linear_matrix_ = Eigen::Matrix<double, 6, 12>::Zero();
   mutable std::vector<Density<double>> d_;
   mutable std::vector<modal_detail::ClipHint> hints_;  // per station: where the next clip's search starts
+  std::vector<double> face_;  // per station: ∫∫ z dA of the mean wetted section (cut-face moments)
 
   // The wave samples at stage index j (before the ramp): ζ of every station, then ∂ζ/∂y, then the six
   // generalised wave forces, computed once per j and kept in slot j mod 4 (the RK stages 2 and 3 share
@@ -904,6 +927,8 @@ std::vector<std::pair<std::string, double>> ModalSimulator::still_water_loads() 
     const auto cut = clip_section(cache_->polygons[k].points, Eigen::Vector2d(0.0, 1.0), 0.0);
     const double buoyancy = rho * g * cut.area, weight = st[k].mass * g;
     d[k][6] = buoyancy - weight;  // upright: no lever about the station (d8 = 0), no roll moment
+    // The cut-face moment of the static pressure −ρ g z (the eccentric axial compression).
+    d[k][13] = -rho * g * second_moments(clip_polygon(cache_->polygons[k].points, Eigen::Vector2d(0.0, 1.0), 0.0)).zz;
   }
   (void)m;
   std::vector<std::pair<std::string, double>> out;
@@ -1232,6 +1257,10 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
           double axial = 0;
           for (std::size_t k = 0; k < d.size(); ++k) axial += sections_.cut_integral()[c][k] * (d[k][0] - d[k][12]);
           loads_to_body_axes(rt, axial, &loads[5 * c]);
+          for (std::size_t k = 0; k < d.size(); ++k) {
+            const double at = sections_.cut_at()[c][k];
+            if (at != 0.0) loads[5 * c + 3] += at * model.clipped_cut_face(k, t, saved);
+          }
         }
       }
       // The still-water part (calm water at rest) is subtracted: it is reported by still_water_loads().

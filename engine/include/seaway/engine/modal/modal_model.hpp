@@ -61,6 +61,7 @@ struct StationWave {
   Vector3cd beta = Vector3cd::Zero();         ///< β_w: projection of −u_w·n [m/s per m, rad/s per m]
   std::complex<double> surge = 0.0;           ///< surge FK per unit length [N/m per m]
   std::complex<double> surge_moment = 0.0;  ///< ∫∫ z (−∂p0/∂x) dA, the z n1 part of the pitch moment [N per m]
+  std::complex<double> cut_face = 0.0;      ///< ∫∫ z p0 dA over the section, the cut-face moment [N·m per m]
   std::complex<double> elevation = 0.0;     ///< ζ at (x_k, 0) [m/m]
   std::complex<double> slope = 0.0;         ///< ∂ζ/∂y at (x_k, 0) [1/m per m]
 };
@@ -158,6 +159,8 @@ class ModalSections {
   [[nodiscard]] const std::vector<double>& cuts() const { return cuts_; }
   [[nodiscard]] const std::vector<std::vector<double>>& cut_integral() const { return cut_integral_; }
   [[nodiscard]] const std::vector<std::vector<double>>& cut_at() const { return cut_at_; }
+  /// ∫∫ z dA of station k's mean wetted section [m³] (the quadrature of the cut-face moment; 0 when dry).
+  [[nodiscard]] double cut_face_area_moment(std::size_t k) const;
 
   /// The twin's response at ω [rad/s], β [rad], speed U [m/s]; exact impedances (or interpolated).
   [[nodiscard]] ModalResponse response(double omega, double beta, double speed, bool interpolated = false) const;
