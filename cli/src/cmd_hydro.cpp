@@ -95,61 +95,59 @@ void write_loads(const engine::StripModel& model, const engine::Vessel& vessel, 
   ctx.out << text;
 }
 
-// The modal model's frequency-domain twin (docs/time_domain.md "Modal model"): the same columns as stf.
-void run_modal(const engine::Vessel& vessel, const std::vector<double>& omega, const HydroArgs& args, double speed,
-               Context& ctx) {
-  engine::ModalOptions options;
-  options.panels_per_side = args.panels;
-  const engine::ModalSections model(vessel, options);
-  const double beta = args.heading * std::numbers::pi / 180.0;
-  std::string text;
-  if (args.quantity == "coefficients") {
-    const std::vector<std::pair<int, int>> pairs{{1, 1}, {2, 2}, {2, 4}, {2, 6}, {3, 3}, {3, 5}, {4, 2},
-                                                 {4, 4}, {4, 6}, {5, 3}, {5, 5}, {6, 2}, {6, 4}, {6, 6}};
-    text = "omega_e";
-    for (const auto& [i, j] : pairs)
-      text += ",A" + std::to_string(i) + std::to_string(j) + ",B" + std::to_string(i) + std::to_string(j);
+// The modal twin's added mass and damping per encounter frequency (the stf columns).
+std::string modal_coefficients_csv(const engine::ModalSections& model, const std::vector<double>& omega_e,
+                                   double speed) {
+  const std::vector<std::pair<int, int>> pairs{{1, 1}, {2, 2}, {2, 4}, {2, 6}, {3, 3}, {3, 5}, {4, 2},
+                                               {4, 4}, {4, 6}, {5, 3}, {5, 5}, {6, 2}, {6, 4}, {6, 6}};
+  std::string text = "omega_e";
+  for (const auto& [i, j] : pairs)
+    text += ",A" + std::to_string(i) + std::to_string(j) + ",B" + std::to_string(i) + std::to_string(j);
+  text += "\n";
+  for (double we : omega_e) {
+    // A and B do not depend on the wave: a beam-sea wave at U = 0 has ω = ω_e; with speed, the wave
+    // frequency of a beam sea still gives ω_e = ω.
+    const auto r = model.response(we, 0.5 * std::numbers::pi, speed);
+    text += shortest(we);
+    for (const auto& [i, j] : pairs) {
+      text += "," + shortest(r.added_mass(i - 1, j - 1)) + "," + shortest(r.damping(i - 1, j - 1));
+    }
     text += "\n";
-    for (double we : omega) {
-      // A and B do not depend on the wave: a beam-sea wave at U = 0 has ω = ω_e; with speed, the wave
-      // frequency of a beam sea still gives ω_e = ω.
-      const auto r = model.response(we, 0.5 * std::numbers::pi, speed);
-      text += shortest(we);
-      for (const auto& [i, j] : pairs) {
-        text += "," + shortest(r.added_mass(i - 1, j - 1)) + "," + shortest(r.damping(i - 1, j - 1));
-      }
-      text += "\n";
-    }
-    ctx.out << text;
-    return;
   }
-  if (args.quantity == "loads") {
-    const auto& cuts = vessel.cuts;
-    if (cuts.empty()) {
-      throw InputError(InputLocation{vessel.source, 0, 0}, "loads.cuts", "", "missing for --quantity loads",
-                       "[x1, x2, ...] m in the [loads] table");
-    }
-    text = "omega,omega_e";
-    // The stf column order: vsf, hsf, vbm, hbm, torsion; the modal loads are stored vsf, hsf, tm, vbm, hbm.
-    const std::array<std::pair<const char*, int>, 5> order{
-        {{"vsf", 0}, {"hsf", 1}, {"vbm", 3}, {"hbm", 4}, {"torsion", 2}}};
+  return text;
+}
+
+// The modal twin's sectional-load RAOs at the vessel's cuts (the stf columns).
+std::string modal_loads_csv(const engine::ModalSections& model, const engine::Vessel& vessel,
+                            const std::vector<double>& omega, double beta, double speed) {
+  const auto& cuts = vessel.cuts;
+  if (cuts.empty()) {
+    throw InputError(InputLocation{vessel.source, 0, 0}, "loads.cuts", "", "missing for --quantity loads",
+                     "[x1, x2, ...] m in the [loads] table");
+  }
+  std::string text = "omega,omega_e";
+  // The stf column order: vsf, hsf, vbm, hbm, torsion; the modal loads are stored vsf, hsf, tm, vbm, hbm.
+  const std::array<std::pair<const char*, int>, 5> order{{{"vsf", 0}, {"hsf", 1}, {"vbm", 3}, {"hbm", 4}, {"torsion", 2}}};
+  for (const auto& [load, q] : order) {
+    for (double cut : cuts)
+      text += std::string(",") + load + "_" + shortest(cut) + "_amp," + load + "_" + shortest(cut) + "_phase";
+  }
+  text += "\n";
+  for (double w : omega) {
+    const auto r = model.response(w, beta, speed);
+    text += shortest(w) + "," + shortest(r.omega_e);
     for (const auto& [load, q] : order) {
-      for (double cut : cuts)
-        text += std::string(",") + load + "_" + shortest(cut) + "_amp," + load + "_" + shortest(cut) + "_phase";
+      for (const auto& l : r.loads) text += amplitude_phase(l[std::size_t(q)]);
     }
     text += "\n";
-    for (double w : omega) {
-      const auto r = model.response(w, beta, speed);
-      text += shortest(w) + "," + shortest(r.omega_e);
-      for (const auto& [load, q] : order) {
-        for (const auto& l : r.loads) text += amplitude_phase(l[std::size_t(q)]);
-      }
-      text += "\n";
-    }
-    ctx.out << text;
-    return;
   }
-  text = "omega,omega_e";
+  return text;
+}
+
+// The modal twin's motion RAOs (the stf columns).
+std::string modal_rao_csv(const engine::ModalSections& model, const std::vector<double>& omega, double beta,
+                          double speed) {
+  std::string text = "omega,omega_e";
   for (const char* name : dof_names) text += std::string(",") + name + "_amp," + name + "_phase";
   text += "\n";
   for (double w : omega) {
@@ -158,7 +156,23 @@ void run_modal(const engine::Vessel& vessel, const std::vector<double>& omega, c
     for (int dof = 0; dof < 6; ++dof) text += amplitude_phase(r.rao(dof));
     text += "\n";
   }
-  ctx.out << text;
+  return text;
+}
+
+// The modal model's frequency-domain twin (docs/time_domain.md "Modal model"): the same columns as stf.
+void run_modal(const engine::Vessel& vessel, const std::vector<double>& omega, const HydroArgs& args, double speed,
+               Context& ctx) {
+  engine::ModalOptions options;
+  options.panels_per_side = args.panels;
+  const engine::ModalSections model(vessel, options);
+  const double beta = args.heading * std::numbers::pi / 180.0;
+  if (args.quantity == "coefficients") {
+    ctx.out << modal_coefficients_csv(model, omega, speed);
+  } else if (args.quantity == "loads") {
+    ctx.out << modal_loads_csv(model, vessel, omega, beta, speed);
+  } else {
+    ctx.out << modal_rao_csv(model, omega, beta, speed);
+  }
 }
 
 void run_hydro(const HydroArgs& args, Context& ctx) {
