@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "seaway/engine/geometry/polygon_clip.hpp"
 
@@ -61,6 +62,28 @@ TEST(PolygonClip, FastPathsAgreeWithTheClipper) {
       for (const auto& fast : {clip_scan(prepared, normal, level), clip_convex(prepared, normal, level, hint)}) {
         EXPECT_NEAR(fast.area, ref.area, 1e-14);
         EXPECT_NEAR((fast.centroid - ref.centroid).norm(), 0.0, 1e-14);
+      }
+    }
+  }
+}
+
+TEST(PolygonClip, PreparedSecondMomentsAgreeWithTheClipper) {
+  // A convex octagon-like section (a box with chamfered bilges) clipped by inclined lines: the prefix-sum form
+  // equals the streamed Sutherland–Hodgman moments to round-off.
+  const std::vector<Vector2d> section{{-1.0, -1.0}, {-0.5, -1.5}, {0.5, -1.5}, {1.0, -1.0},
+                                      {1.0, 1.0},   {0.5, 1.2},   {-0.5, 1.2}, {-1.0, 1.0}};
+  const auto prepared = prepare_polygon(section);
+  ClipHint hint;
+  for (double level : {-2.0, -1.2, 0.0, 0.7, 3.0}) {
+    for (const Vector2d& normal : {Vector2d(0, 1), Vector2d(0.4, 1), Vector2d(-0.7, 0.9)}) {
+      const auto ref = clipped_second_moments(section, normal, level);
+      const auto ref2 = second_moments(clip_polygon(section, normal, level));
+      const auto fast = clip_convex_second_moments(prepared, normal, level, hint);
+      for (const auto& [a, b, c] : {std::tuple{ref.area, fast.area, ref2.area}, std::tuple{ref.z, fast.z, ref2.z},
+                                    std::tuple{ref.yz, fast.yz, ref2.yz}, std::tuple{ref.zz, fast.zz, ref2.zz},
+                                    std::tuple{ref.yy, fast.yy, ref2.yy}, std::tuple{ref.y, fast.y, ref2.y}}) {
+        EXPECT_NEAR(b, a, 1e-13) << level;
+        EXPECT_EQ(c, a) << level;  // streamed = clip_polygon + second_moments, bitwise
       }
     }
   }

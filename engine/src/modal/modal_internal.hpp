@@ -89,6 +89,7 @@ using engine::ClipHint;
 using engine::ClipMoments;
 using engine::ClipPolygon;
 using engine::clip_convex;
+using engine::clip_convex_second_moments;
 using engine::clip_convex_moments;
 using engine::clip_scan;
 using engine::clip_scan_moments;

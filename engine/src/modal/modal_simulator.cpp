@@ -424,12 +424,12 @@ class ModalDynamics final : public DynamicModel {
   // The cut-face moment of station k in the nonlinear model (body axes): ∫∫ p z dA over the section clipped at
   // the local incident surface, with the pressure of the clipped hydrostatics p = ρ g (ζ + y ∂ζ/∂y − Z) =
   // ρ g (level − n·p) (docs/strip_theory.md "Sectional loads"; the dynamic FK part is in the wave loads).
-  [[nodiscard]] double clipped_cut_face(std::size_t k, double t, std::span<const double> state) const {
+  [[nodiscard]] double clipped_cut_face(std::size_t k, double t, std::span<const double> state,
+                                        const Eigen::Matrix3d& rot) const {
     const Eigen::Map<const Eigen::Matrix<double, 6, 1>> eta(state.data());
     const auto j = static_cast<std::size_t>(std::llround(t / half_step_));
-    const auto line = clip_line(k, ramp_factor(t, ramp_), wave_samples(j), eta,
-                                rotation_matrix(EulerAngles(eta(3), eta(4), eta(5))));
-    const auto m = second_moments(clip_polygon(polygons_[k].points, line.normal, line.level));
+    const auto line = clip_line(k, ramp_factor(t, ramp_), wave_samples(j), eta, rot);
+    const auto m = modal_detail::clip_convex_second_moments(polygons_[k], line.normal, line.level, hints_[k]);
     return rho_g_ * (line.level * m.z - line.normal.x() * m.yz - line.normal.y() * m.zz);
   }
 
@@ -1253,13 +1253,14 @@ SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& 
       // surge densities forward of the cut) enters only through pitch and yaw.
       if (!settings.linear) {
         const Eigen::Matrix3d rt = rotation_matrix(EulerAngles(saved[3], saved[4], saved[5])).transpose();
+        const Eigen::Matrix3d rot = rt.transpose();
         for (std::size_t c = 0; c < sections_.cuts().size(); ++c) {
           double axial = 0;
           for (std::size_t k = 0; k < d.size(); ++k) axial += sections_.cut_integral()[c][k] * (d[k][0] - d[k][12]);
           loads_to_body_axes(rt, axial, &loads[5 * c]);
           for (std::size_t k = 0; k < d.size(); ++k) {
             const double at = sections_.cut_at()[c][k];
-            if (at != 0.0) loads[5 * c + 3] += at * model.clipped_cut_face(k, t, saved);
+            if (at != 0.0) loads[5 * c + 3] += at * model.clipped_cut_face(k, t, saved, rot);
           }
         }
       }

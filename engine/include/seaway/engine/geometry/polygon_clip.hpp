@@ -41,6 +41,11 @@ struct SecondMoments {
 /// Area, first and second moments of a closed polygon about the origin (signed: positive counter-clockwise).
 [[nodiscard]] SecondMoments second_moments(const std::vector<Eigen::Vector2d>& polygon);
 
+/// second_moments(clip_polygon(polygon, normal, level)) without building the clipped polygon (the same vertices,
+/// streamed).
+[[nodiscard]] SecondMoments clipped_second_moments(const std::vector<Eigen::Vector2d>& polygon,
+                                                   const Eigen::Vector2d& normal, double level);
+
 /// Area and centroid of the part of `polygon` where normal·p ≤ level (exact for polygons).
 [[nodiscard]] AreaProperties clipped_area(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& normal,
                                           double level);
@@ -54,6 +59,9 @@ struct ClipPolygon {
   std::vector<double> cross, moment_y,
       moment_z;  // per edge p_i → p_{i+1}: p_i × p_{i+1}, × (y_i + y_{i+1}), × (z_i + z_{i+1})
   std::vector<double> sum_cross, sum_y, sum_z;  // prefix sums over edges 0..i−1 (n + 1 entries)
+  // The second-moment edge terms' prefix sums (clip_convex_second_moments): c (y_a² + y_a y_b + y_b²),
+  // c (2 y_a z_a + y_a z_b + y_b z_a + 2 y_b z_b), c (z_a² + z_a z_b + z_b²).
+  std::vector<double> sum_yy, sum_yz, sum_zz;
   std::size_t keel = 0;                         // the lowest vertex
   bool convex = false;                          // every turn has the same sense (collinear vertices allowed)
   [[nodiscard]] std::size_t size() const { return y.size(); }
@@ -137,6 +145,10 @@ inline ClipPolygon prepare_polygon(const std::vector<Eigen::Vector2d>& polygon) 
     out.sum_cross[k + 1] = out.sum_cross[k] + out.cross[k];
     out.sum_y[k + 1] = out.sum_y[k] + out.moment_y[k];
     out.sum_z[k + 1] = out.sum_z[k] + out.moment_z[k];
+    out.sum_yy.push_back((k == 0 ? 0.0 : out.sum_yy.back()) + c * (a.x() * a.x() + a.x() * b.x() + b.x() * b.x()));
+    out.sum_yz.push_back((k == 0 ? 0.0 : out.sum_yz.back()) +
+                         c * (2.0 * a.x() * a.y() + a.x() * b.y() + b.x() * a.y() + 2.0 * b.x() * b.y()));
+    out.sum_zz.push_back((k == 0 ? 0.0 : out.sum_zz.back()) + c * (a.y() * a.y() + a.y() * b.y() + b.y() * b.y()));
     if (a.y() < polygon[out.keel].y()) out.keel = k;
     const Eigen::Vector2d e1 = b - a, e2 = c2 - b;
     const double turn = e1.x() * e2.y() - e1.y() * e2.x();
@@ -231,6 +243,161 @@ struct ClipHint {
   std::size_t entry = 0;  // first kept vertex after it
 };
 
+// The steps of clip_convex_moments (below). The signed distance of vertex k to the line, > 0 dry.
+struct ClipLine {
+  double ny, nz, level;
+  [[gnu::always_inline]] double dist(const ClipPolygon& poly, std::size_t k) const {
+    return ny * poly.y[k] + nz * poly.z[k] - level;
+  }
+};
+
+// One end of the kept run: the vertex and its distance, and the distance of its dry neighbour outside the run.
+struct RunEnd {
+  std::size_t vertex = 0;
+  double d = 0, d_outside = 0;
+};
+
+enum class RunSearch { found, all_kept, all_dry };
+
+// The last kept vertex before the dry part (the exit), walking from `start`: forward through kept vertices, or
+// backward through dry ones.
+[[gnu::always_inline]] inline RunSearch find_exit(const ClipPolygon& poly, const ClipLine& line, std::size_t start,
+                                                  RunEnd& exit) {
+  const std::size_t n = poly.size();
+  auto next = [n](std::size_t k) { return k + 1 == n ? std::size_t{0} : k + 1; };
+  auto prev = [n](std::size_t k) { return k == 0 ? n - 1 : k - 1; };
+  exit.vertex = start;
+  exit.d = line.dist(poly, start);
+  std::size_t steps = 0;
+  if (exit.d <= 0) {  // kept: forward through kept vertices to the last one
+    for (exit.d_outside = line.dist(poly, next(exit.vertex)); exit.d_outside <= 0;
+         exit.d_outside = line.dist(poly, next(exit.vertex))) {
+      exit.vertex = next(exit.vertex), exit.d = exit.d_outside;
+      if (++steps == n) return RunSearch::all_kept;
+    }
+    return RunSearch::found;
+  }
+  exit.d_outside = exit.d;  // dry: backward through dry vertices to the last kept one
+  for (;;) {
+    const std::size_t p = prev(exit.vertex);
+    const double d = line.dist(poly, p);
+    exit.vertex = p;
+    if (d <= 0) {
+      exit.d = d;
+      return RunSearch::found;
+    }
+    exit.d_outside = d;
+    if (++steps == n) return RunSearch::all_dry;
+  }
+}
+
+// The first kept vertex after the dry part (the entry), walking from `start`: backward through kept vertices, or
+// forward through dry ones (some vertex is kept).
+[[gnu::always_inline]] inline RunEnd find_entry(const ClipPolygon& poly, const ClipLine& line, std::size_t start) {
+  const std::size_t n = poly.size();
+  auto next = [n](std::size_t k) { return k + 1 == n ? std::size_t{0} : k + 1; };
+  auto prev = [n](std::size_t k) { return k == 0 ? n - 1 : k - 1; };
+  RunEnd entry{start, line.dist(poly, start), 0};
+  if (entry.d <= 0) {  // kept: backward through kept vertices to the first one
+    for (entry.d_outside = line.dist(poly, prev(entry.vertex)); entry.d_outside <= 0;
+         entry.d_outside = line.dist(poly, prev(entry.vertex))) {
+      entry.vertex = prev(entry.vertex), entry.d = entry.d_outside;
+    }
+  } else {  // dry: forward through dry vertices to the first kept one
+    do {
+      entry.d_outside = entry.d;
+      entry.vertex = next(entry.vertex);
+      entry.d = line.dist(poly, entry.vertex);
+    } while (entry.d > 0);
+  }
+  return entry;
+}
+
+// Whether entry..exit is the only kept run of a non-convex polygon. With known pockets: the hull vertices, a convex
+// polygon in the polygon's order, change between kept and dry at most twice, so there are more runs only if some
+// pocket before → … → after changes more often than the hull edge before → after it replaces; a pocket whose
+// bounding box lies on one side of the line has no change (the corner bounds use the same floating-point
+// expression as dist(), which is monotone in y and z, one sign each). Otherwise (not a simple polygon) every vertex
+// is checked, range by range (branch-free loops): kept vertices outside the run, dry ones inside it.
+[[gnu::always_inline]] inline bool single_run(const ClipPolygon& poly, const ClipLine& line, std::size_t entry,
+                                              std::size_t exit) {
+  const std::size_t n = poly.size();
+  auto next = [n](std::size_t k) { return k + 1 == n ? std::size_t{0} : k + 1; };
+  const double ny = line.ny, nz = line.nz, level = line.level;
+  if (poly.pockets_known) {
+    for (const auto& pocket : poly.pockets) {
+      const double far =
+          ny * (ny >= 0 ? pocket.y_max : pocket.y_min) + nz * (nz >= 0 ? pocket.z_max : pocket.z_min) - level;
+      if (far <= 0) continue;  // every vertex of before … after kept
+      const double near =
+          ny * (ny >= 0 ? pocket.y_min : pocket.y_max) + nz * (nz >= 0 ? pocket.z_min : pocket.z_max) - level;
+      if (near > 0) continue;  // every vertex dry
+      bool kept = line.dist(poly, pocket.before) <= 0;
+      const bool kept_after = line.dist(poly, pocket.after) <= 0;
+      std::size_t changes = 0;
+      for (std::size_t i = next(pocket.before);; i = next(i)) {
+        const bool now = line.dist(poly, i) <= 0;
+        changes += static_cast<std::size_t>(now != kept);
+        kept = now;
+        if (i == pocket.after) break;
+      }
+      if (changes != static_cast<std::size_t>(kept_after != (line.dist(poly, pocket.before) <= 0))) return false;
+    }
+    return true;
+  }
+  std::size_t wrong = 0;
+  auto count = [&](std::size_t from, std::size_t to, bool in_run) {
+    for (std::size_t i = from; i < to; ++i) wrong += static_cast<std::size_t>((line.dist(poly, i) <= 0) != in_run);
+  };
+  if (entry <= exit) {
+    count(0, entry, false), count(entry, exit + 1, true), count(exit + 1, n, false);
+  } else {
+    count(0, exit + 1, true), count(exit + 1, entry, false), count(entry, n, true);
+  }
+  return wrong == 0;
+}
+
+// The shoelace sums of the kept run: the kept edges entry → … → exit from the prefix sums, then the exit edge
+// exit → exit + 1 (d ≤ 0 → d > 0) to its crossing, the waterline chord, and the entry edge entry − 1 → entry from
+// its crossing.
+[[gnu::always_inline]] inline ClipMoments kept_run_moments(const ClipPolygon& poly, const RunEnd& entry,
+                                                           const RunEnd& exit) {
+  const std::size_t n = poly.size();
+  const std::size_t in = entry.vertex, out = exit.vertex;
+  double twice, my, mz;
+  if (in <= out) {
+    twice = poly.sum_cross[out] - poly.sum_cross[in];
+    my = poly.sum_y[out] - poly.sum_y[in];
+    mz = poly.sum_z[out] - poly.sum_z[in];
+  } else {
+    twice = poly.sum_cross[n] - poly.sum_cross[in] + poly.sum_cross[out];
+    my = poly.sum_y[n] - poly.sum_y[in] + poly.sum_y[out];
+    mz = poly.sum_z[n] - poly.sum_z[in] + poly.sum_z[out];
+  }
+  auto add = [&](double ay, double az, double by, double bz) {
+    const double c = ay * bz - by * az;
+    twice += c, my += c * (ay + by), mz += c * (az + bz);
+  };
+  double ly = poly.y[out], lz = poly.z[out];
+  if (exit.d < 0) {
+    const std::size_t b = out + 1 == n ? std::size_t{0} : out + 1;
+    const double f = exit.d / (exit.d - exit.d_outside);
+    ly = poly.y[out] + (poly.y[b] - poly.y[out]) * f, lz = poly.z[out] + (poly.z[b] - poly.z[out]) * f;
+    add(poly.y[out], poly.z[out], ly, lz);
+  }
+  if (entry.d < 0) {
+    const std::size_t a = in == 0 ? n - 1 : in - 1;
+    const double da = entry.d_outside;
+    const double f = da / (da - entry.d);
+    const double xy = poly.y[a] + (poly.y[in] - poly.y[a]) * f, xz = poly.z[a] + (poly.z[in] - poly.z[a]) * f;
+    add(ly, lz, xy, xz);
+    add(xy, xz, poly.y[in], poly.z[in]);
+  } else {
+    add(ly, lz, poly.y[in], poly.z[in]);
+  }
+  return {twice, my, mz};
+}
+
 // The same clip for a convex polygon, whose kept vertices (n·p ≤ level) form one cyclic run entry..exit:
 // the two crossing edges are found by walking from the previous clip's (`hint`, updated; a few vertices
 // per call when the section moves little between calls), the kept edges' shoelace sums come from the
@@ -240,122 +407,79 @@ struct ClipHint {
 [[gnu::always_inline]] inline ClipMoments clip_convex_moments(const ClipPolygon& poly, const Eigen::Vector2d& normal,
                                                               double level, ClipHint& hint) {
   const std::size_t n = poly.size();
-  const double ny = normal.x(), nz = normal.y();
-  auto dist = [&](std::size_t k) { return ny * poly.y[k] + nz * poly.z[k] - level; };
-  auto next = [n](std::size_t k) { return k + 1 == n ? std::size_t{0} : k + 1; };
-  auto prev = [n](std::size_t k) { return k == 0 ? n - 1 : k - 1; };
-  ClipMoments out;
-  std::size_t exit = hint.exit < n ? hint.exit : 0;
-  double d_exit = dist(exit), d_after = 0;  // d_after: the distance of the first dry vertex after exit
-  if (d_exit <= 0) {                        // kept: forward through kept vertices to the last one
-    std::size_t steps = 0;
-    for (d_after = dist(next(exit)); d_after <= 0; d_after = dist(next(exit))) {
-      exit = next(exit), d_exit = d_after;
-      if (++steps == n) return {poly.sum_cross[n], poly.sum_y[n], poly.sum_z[n]};  // all kept: the whole section
-    }
-  } else {  // dry: backward through dry vertices to the last kept one
-    std::size_t steps = 0;
-    d_after = d_exit;
-    for (;;) {
-      const std::size_t p = prev(exit);
-      const double d = dist(p);
-      exit = p;
-      if (d <= 0) {
-        d_exit = d;
-        break;
-      }
-      d_after = d;
-      if (++steps == n) return out;  // all dry
-    }
+  const ClipLine line{normal.x(), normal.y(), level};
+  RunEnd exit;
+  switch (find_exit(poly, line, hint.exit < n ? hint.exit : 0, exit)) {
+    case RunSearch::all_kept:
+      return {poly.sum_cross[n], poly.sum_y[n], poly.sum_z[n]};  // the whole section
+    case RunSearch::all_dry:
+      return {};
+    case RunSearch::found:
+      break;
   }
-  std::size_t entry = hint.entry < n ? hint.entry : exit;
-  double d_entry = dist(entry), d_before = 0;  // d_before: the distance of the last dry vertex before entry
-  if (d_entry <= 0) {                          // kept: backward through kept vertices to the first one
-    for (d_before = dist(prev(entry)); d_before <= 0; d_before = dist(prev(entry))) {
-      entry = prev(entry), d_entry = d_before;
-    }
-  } else {  // dry: forward through dry vertices to the first kept one
-    do {
-      d_before = d_entry;
-      entry = next(entry);
-      d_entry = dist(entry);
-    } while (d_entry > 0);
+  const RunEnd entry = find_entry(poly, line, hint.entry < n ? hint.entry : exit.vertex);
+  if (!poly.convex && !single_run(poly, line, entry.vertex, exit.vertex)) return clip_scan_moments(poly, normal, level);
+  hint.exit = exit.vertex, hint.entry = entry.vertex;
+  return kept_run_moments(poly, entry, exit);
+}
+
+// clip_convex_moments with the second moments (area, first and second moments about the origin): the same run,
+// the kept edges' terms from the prefix sums. clipped_second_moments when the section has several kept runs.
+inline SecondMoments clip_convex_second_moments(const ClipPolygon& poly, const Eigen::Vector2d& normal, double level,
+                                                ClipHint& hint) {
+  const std::size_t n = poly.size();
+  const ClipLine line{normal.x(), normal.y(), level};
+  RunEnd exit;
+  double twice = 0, my = 0, mz = 0, yy = 0, yz = 0, zz = 0;
+  auto whole = [&] {
+    return SecondMoments{poly.sum_cross[n] / 2.0, poly.sum_y[n] / 6.0, poly.sum_z[n] / 6.0,
+                         poly.sum_yy[n - 1] / 12.0, poly.sum_yz[n - 1] / 24.0, poly.sum_zz[n - 1] / 12.0};
+  };
+  switch (find_exit(poly, line, hint.exit < n ? hint.exit : 0, exit)) {
+    case RunSearch::all_kept:
+      return whole();
+    case RunSearch::all_dry:
+      return {};
+    case RunSearch::found:
+      break;
   }
-  if (!poly.convex && poly.pockets_known) {
-    // A non-convex section may have more than one kept run. Its hull vertices, a convex polygon in the
-    // polygon's order, change between kept and dry at most twice; so there are more runs only if some
-    // pocket before → … → after changes more often than the hull edge before → after it replaces.
-    // A pocket whose bounding box lies on one side of the line has no change: the corner bounds use the
-    // same floating-point expression as dist(), which is monotone in y and z (one sign each).
-    for (const auto& pocket : poly.pockets) {
-      const double far =
-          ny * (ny >= 0 ? pocket.y_max : pocket.y_min) + nz * (nz >= 0 ? pocket.z_max : pocket.z_min) - level;
-      if (far <= 0) continue;  // every vertex of before … after kept
-      const double near =
-          ny * (ny >= 0 ? pocket.y_min : pocket.y_max) + nz * (nz >= 0 ? pocket.z_min : pocket.z_max) - level;
-      if (near > 0) continue;  // every vertex dry
-      bool kept = dist(pocket.before) <= 0;
-      const bool kept_after = dist(pocket.after) <= 0;
-      std::size_t changes = 0;
-      for (std::size_t i = next(pocket.before);; i = next(i)) {
-        const bool now = dist(i) <= 0;
-        changes += static_cast<std::size_t>(now != kept);
-        kept = now;
-        if (i == pocket.after) break;
-      }
-      if (changes != static_cast<std::size_t>(kept_after != (dist(pocket.before) <= 0))) {
-        return clip_scan_moments(poly, normal, level);
-      }
-    }
-  } else if (!poly.convex) {
-    // Not a simple polygon: check that entry..exit is the only run against every vertex, range by range
-    // (branch-free loops): kept vertices outside the run, dry ones inside it.
-    std::size_t wrong = 0;
-    auto count = [&](std::size_t from, std::size_t to, bool in_run) {
-      for (std::size_t i = from; i < to; ++i) wrong += static_cast<std::size_t>((dist(i) <= 0) != in_run);
-    };
-    if (entry <= exit) {
-      count(0, entry, false), count(entry, exit + 1, true), count(exit + 1, n, false);
-    } else {
-      count(0, exit + 1, true), count(exit + 1, entry, false), count(entry, n, true);
-    }
-    if (wrong != 0) return clip_scan_moments(poly, normal, level);
+  const RunEnd entry = find_entry(poly, line, hint.entry < n ? hint.entry : exit.vertex);
+  if (!poly.convex && !single_run(poly, line, entry.vertex, exit.vertex)) {
+    return clipped_second_moments(poly.points, normal, level);
   }
-  hint.exit = exit, hint.entry = entry;
-  // The kept edges entry → … → exit.
-  double twice, my, mz;
-  if (entry <= exit) {
-    twice = poly.sum_cross[exit] - poly.sum_cross[entry];
-    my = poly.sum_y[exit] - poly.sum_y[entry];
-    mz = poly.sum_z[exit] - poly.sum_z[entry];
-  } else {
-    twice = poly.sum_cross[n] - poly.sum_cross[entry] + poly.sum_cross[exit];
-    my = poly.sum_y[n] - poly.sum_y[entry] + poly.sum_y[exit];
-    mz = poly.sum_z[n] - poly.sum_z[entry] + poly.sum_z[exit];
-  }
+  hint.exit = exit.vertex, hint.entry = entry.vertex;
+  const std::size_t in = entry.vertex, out = exit.vertex;
+  // Prefix sums S[i] over edges 0..i−1: sum_cross has n + 1 entries, sum_yy … n entries (S[i + 1] at index i).
+  auto range = [&](const std::vector<double>& s, bool shifted) {
+    auto at = [&](std::size_t i) { return shifted ? (i == 0 ? 0.0 : s[i - 1]) : s[i]; };
+    return in <= out ? at(out) - at(in) : at(n) - at(in) + at(out);
+  };
+  twice = range(poly.sum_cross, false), my = range(poly.sum_y, false), mz = range(poly.sum_z, false);
+  yy = range(poly.sum_yy, true), yz = range(poly.sum_yz, true), zz = range(poly.sum_zz, true);
   auto add = [&](double ay, double az, double by, double bz) {
     const double c = ay * bz - by * az;
     twice += c, my += c * (ay + by), mz += c * (az + bz);
+    yy += c * (ay * ay + ay * by + by * by);
+    yz += c * (2.0 * ay * az + ay * bz + by * az + 2.0 * by * bz);
+    zz += c * (az * az + az * bz + bz * bz);
   };
-  // Exit edge exit → exit + 1 (d ≤ 0 → d > 0), then the waterline, then the entry edge entry − 1 → entry.
-  double ly = poly.y[exit], lz = poly.z[exit];
-  if (d_exit < 0) {
-    const std::size_t b = next(exit);
-    const double f = d_exit / (d_exit - d_after);
-    ly = poly.y[exit] + (poly.y[b] - poly.y[exit]) * f, lz = poly.z[exit] + (poly.z[b] - poly.z[exit]) * f;
-    add(poly.y[exit], poly.z[exit], ly, lz);
+  double ly = poly.y[out], lz = poly.z[out];
+  if (exit.d < 0) {
+    const std::size_t b = out + 1 == n ? std::size_t{0} : out + 1;
+    const double f = exit.d / (exit.d - exit.d_outside);
+    ly = poly.y[out] + (poly.y[b] - poly.y[out]) * f, lz = poly.z[out] + (poly.z[b] - poly.z[out]) * f;
+    add(poly.y[out], poly.z[out], ly, lz);
   }
-  if (d_entry < 0) {
-    const std::size_t a = prev(entry);
-    const double da = d_before;
-    const double f = da / (da - d_entry);
-    const double xy = poly.y[a] + (poly.y[entry] - poly.y[a]) * f, xz = poly.z[a] + (poly.z[entry] - poly.z[a]) * f;
+  if (entry.d < 0) {
+    const std::size_t a = in == 0 ? n - 1 : in - 1;
+    const double f = entry.d_outside / (entry.d_outside - entry.d);
+    const double xy = poly.y[a] + (poly.y[in] - poly.y[a]) * f, xz = poly.z[a] + (poly.z[in] - poly.z[a]) * f;
     add(ly, lz, xy, xz);
-    add(xy, xz, poly.y[entry], poly.z[entry]);
+    add(xy, xz, poly.y[in], poly.z[in]);
   } else {
-    add(ly, lz, poly.y[entry], poly.z[entry]);
+    add(ly, lz, poly.y[in], poly.z[in]);
   }
-  return {twice, my, mz};
+  return {twice / 2.0, my / 6.0, mz / 6.0, yy / 12.0, yz / 24.0, zz / 12.0};
 }
 
 inline AreaProperties clip_convex(const ClipPolygon& poly, const Eigen::Vector2d& normal, double level,
