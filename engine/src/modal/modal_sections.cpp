@@ -81,7 +81,7 @@ ModalSections::ModalSections(const Vessel& vessel, const ModalOptions& options)
       strip_(vessel, StripOptions{options.panels_per_side, options.surge_added_mass_fraction}) {
   const auto& x = strip_.x();
   const std::size_t n = x.size();
-  const auto weights = default_weight_distribution(x, vessel.mass);
+  const auto weights = weight_distribution(x, vessel);
   const auto hydro = compute_hydrostatics(vessel.hull, vessel.mass.kg);
   const double rho = strip_.rho(), g = strip_.g();
   double widest = 0;
