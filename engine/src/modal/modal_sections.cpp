@@ -68,6 +68,73 @@ Vector3cd speed_potential(const Matrix3cd& z, const Eigen::Matrix3d& mu, const V
   return z * jx + mu.cast<Complex>() * lx;
 }
 
+// The per-station inputs of the twin's response at one (ω, β, U): impedances and wave blocks at ω_e.
+struct ResponseInputs {
+  std::vector<Matrix3cd> z;
+  std::vector<StationWave> waves;
+  double we = 0, speed = 0;
+  double b44_speed = 0;  // B1 at the speed [N·m·s]
+};
+
+// The station densities of a motion X (η̇ = iω X, η̈ = −ω² X) plus, with `with_wave`, the wave forces.
+std::vector<Density<Complex>> station_densities(const ModalSections& sections, const ResponseInputs& in,
+                                                const Vector6cd& xm, bool with_wave) {
+  const auto& stations = sections.stations();
+  const auto& m = sections.vessel().mass;
+  const double g = sections.strip().g(), rho = sections.strip().rho();
+  const double we = in.we, speed = in.speed;
+  const Complex iw(0.0, we);
+  std::vector<Density<Complex>> d(stations.size());
+  for (std::size_t k = 0; k < stations.size(); ++k) {
+    const auto& s = stations[k];
+    auto& v = d[k];
+    v.fill(Complex{});
+    const Vector6cd acc = -we * we * xm;
+    v[0] = s.mass * (acc(0) + m.zg * acc(4));
+    v[1] = s.mass * (acc(1) - m.zg * acc(3) + s.x * acc(5));
+    v[2] = s.mass * (acc(2) - s.x * acc(4));
+    v[3] = s.mass * m.kxx * m.kxx * acc(3) - m.zg * v[1];
+    v[4] = s.mass * (m.kzz * m.kzz - m.kyy * m.kyy) * acc(5);
+    const Vector3cd jx = s.j.cast<Complex>() * xm, lx = speed * s.l.cast<Complex>() * xm;
+    Vector3cd beta_k = iw * jx + lx;
+    if (with_wave) beta_k += in.waves[k].beta;
+    const Vector3cd h = -in.z[k] * beta_k;
+    Vector3cd p = speed_potential(in.z[k], s.mu, jx, lx, iw);
+    if (with_wave) p += in.z[k] * in.waves[k].beta / iw;
+    const double b = s.half_breadth;
+    v[5] = h(0);
+    v[6] = h(1) - rho * g * 2.0 * b * (xm(2) - s.x * xm(4));
+    v[7] = h(2) - (rho * g * (2.0 / 3.0 * b * b * b + s.area * s.zb) - s.mass * g * m.zg) * xm(3) -
+           iw * in.b44_speed * s.mass / m.mass * xm(3);
+    v[8] = -(rho * g * s.area * s.zb - s.mass * g * m.zg) * xm(4);
+    v[9] = p(0), v[10] = p(1), v[11] = p(2);
+    if (with_wave) {
+      const auto& w = in.waves[k];
+      v[5] += w.froude_krylov(0);
+      v[6] += w.froude_krylov(1);
+      v[7] += w.froude_krylov(2);
+      v[8] += w.surge_moment;
+      v[12] += w.surge;
+    }
+  }
+  return d;
+}
+
+// The radiation force of a unit motion e (for A, B): the densities' hydrodynamic part without hydrostatics and
+// viscous roll, summed as the generalised force.
+Vector6cd radiation_force(const ModalSections& sections, const ResponseInputs& in, const Vector6cd& e) {
+  const Complex iw(0.0, in.we);
+  Vector6cd radiation = Vector6cd::Zero();
+  for (std::size_t k = 0; k < sections.stations().size(); ++k) {
+    const auto& s = sections.stations()[k];
+    const Vector3cd jx = s.j.cast<Complex>() * e, lx = in.speed * s.l.cast<Complex>() * e;
+    const Vector3cd beta_k = iw * jx + lx;
+    radiation += s.weight * (s.j.transpose().cast<Complex>() * (-in.z[k] * beta_k) +
+                             in.speed * s.l.transpose().cast<Complex>() * speed_potential(in.z[k], s.mu, jx, lx, iw));
+  }
+  return radiation;
+}
+
 }  // namespace
 
 const std::array<const char*, 5>& load_names() {
@@ -79,11 +146,23 @@ ModalSections::ModalSections(const Vessel& vessel, const ModalOptions& options)
     : vessel_(vessel),
       options_(options),
       strip_(vessel, StripOptions{options.panels_per_side, options.surge_added_mass_fraction}) {
+  const double widest = build_stations();
+  build_frequency_grid(widest);
+  find_band_max();
+  assemble_global_matrices();
+  find_roll_frequency_and_damping();
+  set_roll_damping_speed(vessel.speed.value_or(0.0));
+  build_restraints();
+  build_cut_weights();
+}
+
+// The station blocks: position, trapezoidal weight, mass of the weight distribution (the vessel's table, else the
+// default), the kinematic maps J_k, L_k, μ_k, G_k⁻¹ and the station hydrostatics. Returns the widest waterline [m].
+double ModalSections::build_stations() {
   const auto& x = strip_.x();
   const std::size_t n = x.size();
-  const auto weights = weight_distribution(x, vessel);
-  const auto hydro = compute_hydrostatics(vessel.hull, vessel.mass.kg);
-  const double rho = strip_.rho(), g = strip_.g();
+  const auto weights = weight_distribution(x, vessel_);
+  const auto hydro = compute_hydrostatics(vessel_.hull, vessel_.mass.kg);
   double widest = 0;
   for (std::size_t k = 0; k < n; ++k) {
     ModalStation s;
@@ -118,9 +197,14 @@ ModalSections::ModalSections(const Vessel& vessel, const ModalOptions& options)
     if (s.solver < 0) s.area = 0.0, s.half_breadth = 0.0;
     stations_.push_back(s);
   }
-  // Frequency grid of a', b': uniform up to ω²B/(2g) = omega_max_nondim at the widest station.
-  const double omega_max = std::sqrt(2.0 * g * options.omega_max_nondim / widest);
-  const int count = std::max(options.frequencies, 8);
+  return widest;
+}
+
+// Frequency grid of a', b': uniform up to ω²B/(2g) = omega_max_nondim at the widest station [m].
+void ModalSections::build_frequency_grid(double widest) {
+  const std::size_t n = stations_.size();
+  const double omega_max = std::sqrt(2.0 * strip_.g() * options_.omega_max_nondim / widest);
+  const int count = std::max(options_.frequencies, 8);
   for (int i = 1; i <= count; ++i) grid_.push_back(omega_max * double(i) / double(count));
   a_grid_.assign(n, std::vector<Eigen::Matrix3d>(grid_.size(), Eigen::Matrix3d::Zero()));
   b_grid_ = a_grid_;
@@ -132,9 +216,12 @@ ModalSections::ModalSections(const Vessel& vessel, const ModalOptions& options)
     a_grid_[k][f] = coefficient_matrix(c, false);
     b_grid_[k][f] = coefficient_matrix(c, true);
   });
-  for (std::size_t k = 0; k < n; ++k) {
+}
+
+// The highest relevant frequency: 99 % of ∫ b'_jj dω of each diagonal entry of each station.
+void ModalSections::find_band_max() {
+  for (std::size_t k = 0; k < stations_.size(); ++k) {
     if (stations_[k].solver < 0) continue;
-    // The highest relevant frequency: 99 % of ∫ b'_jj dω of each diagonal entry.
     for (int e : {0, 1, 2}) {
       std::vector<double> cumulative(grid_.size(), 0.0);
       for (std::size_t i = 1; i < grid_.size(); ++i) {
@@ -149,10 +236,14 @@ ModalSections::ModalSections(const Vessel& vessel, const ModalOptions& options)
       }
     }
   }
-  // Global matrices from the station sums.
+}
+
+// Global matrices from the station sums: M (with the constant surge added mass), Σ w J μ J, the restoring.
+void ModalSections::assemble_global_matrices() {
+  const double rho = strip_.rho(), g = strip_.g();
   mass_ = strip_.mass_matrix();
-  mass_(0, 0) += options.surge_added_mass_fraction * vessel.mass.mass;
-  const double zg = vessel.mass.zg;
+  mass_(0, 0) += options_.surge_added_mass_fraction * vessel_.mass.mass;
+  const double zg = vessel_.mass.zg;
   for (const auto& s : stations_) {
     mu_total_ += s.weight * s.j.transpose() * s.mu * s.j;
     const double b = s.half_breadth, w = s.weight, m = s.mass;
@@ -162,40 +253,48 @@ ModalSections::ModalSections(const Vessel& vessel, const ModalOptions& options)
     restoring_(4, 4) += w * (rho * g * (2.0 * b * s.x * s.x + s.area * s.zb) - m * g * zg);
     restoring_(3, 3) += w * (rho * g * (2.0 / 3.0 * b * b * b + s.area * s.zb) - m * g * zg);
   }
-  // Roll natural frequency with a'44(ω) of the grid, then the viscous roll damping.
+}
+
+// Roll natural frequency with a'44(ω) of the grid, then the viscous roll damping's fractions of critical there.
+void ModalSections::find_roll_frequency_and_damping() {
   const double i44 = mass_(3, 3), c44 = restoring_(3, 3);
-  if (c44 > 0.0) {
-    double a44 = mu_total_(3, 3);
-    for (int it = 0; it < 50; ++it) {
-      const double w = std::sqrt(c44 / (i44 + a44));
-      double next = 0;
-      for (std::size_t k = 0; k < n; ++k) {
-        if (stations_[k].solver < 0) continue;
-        next += stations_[k].weight * std::imag(impedance_interpolated(k, w)(2, 2)) / w;
-      }
-      if (std::abs(next - a44) <= 1e-10 * std::abs(next)) break;
-      a44 = next;
+  if (!(c44 > 0.0)) return;
+  double a44 = mu_total_(3, 3);
+  for (int it = 0; it < 50; ++it) {
+    const double w = std::sqrt(c44 / (i44 + a44));
+    double next = 0;
+    for (std::size_t k = 0; k < stations_.size(); ++k) {
+      if (stations_[k].solver < 0) continue;
+      next += stations_[k].weight * std::imag(impedance_interpolated(k, w)(2, 2)) / w;
     }
-    roll_frequency_ = std::sqrt(c44 / (i44 + a44));
-    b44_fraction_linear_ = vessel.roll_damping.linear * 2.0 * std::sqrt((i44 + a44) * c44);
-    b44_fraction_quadratic_ = vessel.roll_damping.quadratic * (i44 + a44);
+    if (std::abs(next - a44) <= 1e-10 * std::abs(next)) break;
+    a44 = next;
   }
-  set_roll_damping_speed(vessel.speed.value_or(0.0));
-  // Soft restraints: k = (M + A∞)(2π/T)², b = 2 ζ √(k (M + A∞)).
+  roll_frequency_ = std::sqrt(c44 / (i44 + a44));
+  b44_fraction_linear_ = vessel_.roll_damping.linear * 2.0 * std::sqrt((i44 + a44) * c44);
+  b44_fraction_quadratic_ = vessel_.roll_damping.quadratic * (i44 + a44);
+}
+
+// Soft restraints: k = (M + A∞)(2π/T)², b = 2 ζ √(k (M + A∞)).
+void ModalSections::build_restraints() {
   const Matrix6d inertia = mass_ + mu_total_;
-  const std::array<std::pair<int, double>, 3> springs{
-      {{0, options.restraint_period_surge}, {1, options.restraint_period_sway}, {5, options.restraint_period_yaw}}};
+  const std::array<std::pair<int, double>, 3> springs{{{0, options_.restraint_period_surge},
+                                                       {1, options_.restraint_period_sway},
+                                                       {5, options_.restraint_period_yaw}}};
   for (const auto& [i, period] : springs) {
     if (!(period > 0.0) || !std::isfinite(period)) continue;
     const double k = inertia(i, i) * std::pow(2.0 * std::numbers::pi / period, 2);
     restraint_k_(i, i) = k;
-    restraint_b_(i, i) = 2.0 * options.restraint_damping * std::sqrt(k * inertia(i, i));
+    restraint_b_(i, i) = 2.0 * options_.restraint_damping * std::sqrt(k * inertia(i, i));
   }
-  cuts_ = vessel.cuts;
+}
+
+void ModalSections::build_cut_weights() {
+  cuts_ = vessel_.cuts;
   for (double cut : cuts_) {
     cut_integral_.emplace_back();
     cut_at_.emplace_back();
-    cut_weights(x, cut, cut_integral_.back(), cut_at_.back());
+    cut_weights(strip_.x(), cut, cut_integral_.back(), cut_at_.back());
   }
 }
 
@@ -364,7 +463,7 @@ std::vector<StationKernels> ModalSections::kernels(double dt) const {
 ModalResponse ModalSections::response(double omega, double beta, double speed, bool interpolated) const {
   ModalResponse out;
   out.omega = omega, out.beta = beta, out.speed = speed;
-  const double g = strip_.g(), rho = strip_.rho();
+  const double g = strip_.g();
   const double we = spectra::encounter_frequency(omega, omega * omega / g, speed, std::cos(beta));
   out.omega_e = we;
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -373,79 +472,34 @@ ModalResponse ModalSections::response(double omega, double beta, double speed, b
     out.loads.assign(cuts_.size(), CutLoads{nan, nan, nan, nan, nan});
     return out;
   }
-  const Complex iw(0.0, we);
-  const std::size_t n = stations_.size();
-  std::vector<Matrix3cd> z(n);
-  std::vector<StationWave> waves(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    z[k] = interpolated ? impedance_interpolated(k, we) : impedance(k, we);
-    waves[k] = wave(k, omega, beta);
+  ResponseInputs in;
+  in.we = we, in.speed = speed;
+  for (std::size_t k = 0; k < stations_.size(); ++k) {
+    in.z.push_back(interpolated ? impedance_interpolated(k, we) : impedance(k, we));
+    in.waves.push_back(wave(k, omega, beta));
   }
-  const auto& m = vessel_.mass;
-  const double b44_speed = roll_damping(speed).linear;  // B1 at this speed (Ikeda's lift and speed factors)
-  // The station densities of a motion X (η̇ = iω X, η̈ = −ω² X) plus, with `wave`, the wave forces.
-  auto densities = [&](const Vector6cd& xm, bool with_wave) {
-    std::vector<Density<Complex>> d(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      const auto& s = stations_[k];
-      auto& v = d[k];
-      v.fill(Complex{});
-      const Vector6cd acc = -we * we * xm;
-      v[0] = s.mass * (acc(0) + m.zg * acc(4));
-      v[1] = s.mass * (acc(1) - m.zg * acc(3) + s.x * acc(5));
-      v[2] = s.mass * (acc(2) - s.x * acc(4));
-      v[3] = s.mass * m.kxx * m.kxx * acc(3) - m.zg * v[1];
-      v[4] = s.mass * (m.kzz * m.kzz - m.kyy * m.kyy) * acc(5);
-      const Vector3cd jx = s.j.cast<Complex>() * xm, lx = speed * s.l.cast<Complex>() * xm;
-      Vector3cd beta_k = iw * jx + lx;
-      if (with_wave) beta_k += waves[k].beta;
-      const Vector3cd h = -z[k] * beta_k;
-      Vector3cd p = speed_potential(z[k], s.mu, jx, lx, iw);
-      if (with_wave) p += z[k] * waves[k].beta / iw;
-      const double b = s.half_breadth;
-      v[5] = h(0);
-      v[6] = h(1) - rho * g * 2.0 * b * (xm(2) - s.x * xm(4));
-      v[7] = h(2) - (rho * g * (2.0 / 3.0 * b * b * b + s.area * s.zb) - s.mass * g * m.zg) * xm(3) -
-             iw * b44_speed * s.mass / m.mass * xm(3);
-      v[8] = -(rho * g * s.area * s.zb - s.mass * g * m.zg) * xm(4);
-      v[9] = p(0), v[10] = p(1), v[11] = p(2);
-      if (with_wave) {
-        v[5] += waves[k].froude_krylov(0);
-        v[6] += waves[k].froude_krylov(1);
-        v[7] += waves[k].froude_krylov(2);
-        v[8] += waves[k].surge_moment;
-        v[12] += waves[k].surge;
-      }
-    }
-    return d;
-  };
+  in.b44_speed = roll_damping(speed).linear;  // B1 at this speed (Ikeda's lift and speed factors)
   // System: −ω² M X − F_ext(X) + K_r X + iω B_r X = F_wave, column by column.
   Eigen::Matrix<Complex, 6, 6> system;
   for (int i = 0; i < 6; ++i) {
     Vector6cd e = Vector6cd::Zero();
     e(i) = 1.0;
-    const auto f = modal_detail::global_force(stations_, densities(e, false), speed);
+    const auto f = modal_detail::global_force(stations_, station_densities(*this, in, e, false), speed);
     for (int r = 0; r < 6; ++r) system(r, i) = -f[std::size_t(r)];
-    // Radiation only (for A, B): the same without hydrostatics and viscous roll.
-    Vector6cd radiation = Vector6cd::Zero();
-    for (std::size_t k = 0; k < n; ++k) {
-      const auto& s = stations_[k];
-      const Vector3cd jx = s.j.cast<Complex>() * e, lx = speed * s.l.cast<Complex>() * e;
-      const Vector3cd beta_k = iw * jx + lx;
-      radiation += s.weight * (s.j.transpose().cast<Complex>() * (-z[k] * beta_k) +
-                               speed * s.l.transpose().cast<Complex>() * speed_potential(z[k], s.mu, jx, lx, iw));
-    }
+    const Vector6cd radiation = radiation_force(*this, in, e);
     for (int r = 0; r < 6; ++r) {
       out.added_mass(r, i) = std::real(radiation(r)) / (we * we);
       out.damping(r, i) = -std::imag(radiation(r)) / we;
     }
   }
-  out.added_mass(0, 0) += options_.surge_added_mass_fraction * m.mass;
+  out.added_mass(0, 0) += options_.surge_added_mass_fraction * vessel_.mass.mass;
+  const Complex iw(0.0, we);
   system += (-we * we * mass_ + restraint_stiffness(speed)).cast<Complex>() + iw * restraint_b_.cast<Complex>();
-  const auto wave_force = modal_detail::global_force(stations_, densities(Vector6cd::Zero(), true), speed);
+  const auto wave_force =
+      modal_detail::global_force(stations_, station_densities(*this, in, Vector6cd::Zero(), true), speed);
   for (int r = 0; r < 6; ++r) out.excitation(r) = wave_force[std::size_t(r)];
   out.rao = system.partialPivLu().solve(out.excitation);
-  const auto d = densities(out.rao, true);
+  const auto d = station_densities(*this, in, out.rao, true);
   for (std::size_t c = 0; c < cuts_.size(); ++c) {
     const auto l = modal_detail::cut_loads(*this, c, d, speed);
     out.loads.push_back({l[0], l[1], l[2], l[3], l[4]});

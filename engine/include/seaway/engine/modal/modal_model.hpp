@@ -167,6 +167,14 @@ class ModalSections {
   struct Restore {};
   /// Only the vessel, the options and the strip model (cheap); the codec fills every other member.
   ModalSections(const Vessel& vessel, const ModalOptions& options, Restore);
+  // The steps of the constructor, in order (modal_sections.cpp).
+  double build_stations();
+  void build_frequency_grid(double widest);
+  void find_band_max();
+  void assemble_global_matrices();
+  void find_roll_frequency_and_damping();
+  void build_restraints();
+  void build_cut_weights();
 
   Vessel vessel_;
   ModalOptions options_;
