@@ -29,6 +29,7 @@ seaway_add_test(test_campaign_results LABEL analytic SOURCES test_campaign_resul
 seaway_add_test(test_modal_twin LABEL analytic SOURCES test_modal_twin.cpp LIBS seaway::engine)
 seaway_add_test(test_modal_linear LABEL analytic SOURCES test_modal_linear.cpp LIBS seaway::engine)
 seaway_add_test(test_modal_weight_table LABEL analytic SOURCES test_modal_weight_table.cpp LIBS seaway::engine)
+seaway_add_test(test_modal_diffraction LABEL analytic SOURCES test_modal_diffraction.cpp LIBS seaway::engine)
 seaway_add_test(test_modal_decay LABEL analytic SOURCES test_modal_decay.cpp LIBS seaway::engine)
 seaway_add_test(test_modal_irregular LABEL analytic SOURCES test_modal_irregular.cpp LIBS seaway::engine)
 seaway_add_test(test_modal_cli LABEL analytic SOURCES test_modal_cli.cpp LIBS seaway::engine)

@@ -1,8 +1,10 @@
 // The modal model's frequency-domain twin against STF strip theory (issue 5 "Its frequency-domain twin").
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <tuple>
 
 #include "seaway/engine/modal/modal_model.hpp"
 #include "seaway/engine/strip/strip_theory.hpp"
@@ -45,19 +47,25 @@ TEST(ModalTwin, RadiationCoefficientsEqualStf) {
   }
 }
 
-TEST(ModalTwin, BeamSeaExcitationDiffersFromStfOnlyByTheProjection) {
-  // At U = 0 in beam seas: the Froude–Krylov parts are the same; the diffraction parts agree within a
-  // few per cent where the incident normal velocity is well represented by N2, N3, N4 (long waves),
-  // and the total exciting force stays within 10 % of STF's (roll, the most sensitive, differs by 5 % at 0.5 rad/s).
+TEST(ModalTwin, ExcitationEqualsStf) {
+  // The wave part of the modal amplitudes is projected with the radiation potentials as test functions, so each
+  // station's scattering force −Z β_w is STF's Haskind diffraction density (test_modal_diffraction.cpp) and, with
+  // the same Froude–Krylov parts and the U/(iω) terms of P, the exciting forces of the twin equal STF's at every
+  // heading and speed (exact impedances). With the least-squares projection on N2, N3, N4 alone they differed by
+  // up to 10 % (roll 5 % at 0.5 rad/s in beam seas).
   const auto vessel = test::merchant_vessel();
   const engine::ModalSections modal(vessel, {});
-  const double beta = 0.5 * std::numbers::pi;
-  for (double w : {0.3, 0.5}) {
-    const auto r = modal.response(w, beta, 0.0);
-    const auto secs = modal.strip().sections(w);
-    const auto f = modal.strip().excitation(secs, w, beta, 0.0);
-    for (int j : {1, 2, 3}) {
-      EXPECT_NEAR(std::abs(r.excitation(j)), std::abs(f(j)), 0.1 * std::abs(f(j))) << "mode " << j << " w " << w;
+  for (const auto& [w, heading_deg, speed] :
+       {std::tuple{0.3, 90.0, 0.0}, std::tuple{0.5, 90.0, 0.0}, std::tuple{0.6, 135.0, 0.0},
+        std::tuple{0.5, 150.0, 6.9}, std::tuple{0.7, 60.0, 6.9}}) {
+    const double beta = heading_deg * std::numbers::pi / 180.0;
+    const auto r = modal.response(w, beta, speed);
+    const auto f = modal.strip().excitation(modal.strip().sections(r.omega_e), w, beta, speed);
+    const double force = std::max({std::abs(f(0)), std::abs(f(1)), std::abs(f(2))});
+    const double moment = std::max({std::abs(f(3)), std::abs(f(4)), std::abs(f(5))});
+    for (int j = 0; j < 6; ++j) {
+      EXPECT_LT(std::abs(r.excitation(j) - f(j)), 1e-9 * (j < 3 ? force : moment))
+          << "mode " << j << " w " << w << " heading " << heading_deg << " U " << speed;
     }
   }
 }

@@ -3,8 +3,8 @@
 // (engine/src/strip/sectional_loads.cpp, `--model stf`, an independent force summation with
 // weight_distribution(x, vessel)) agree at U = 0 in head seas as closely with a weight table as without one.
 //
-// Without a table the two agree within 0.3 % at the midship VBM and 0.7 % over the cuts (the twin's radiation coefficients equal STF's,
-// test_modal_twin.cpp; the head-sea diffraction differs only by the projection). A table that moves mass towards the
+// Without a table the two agree closely: the twin's radiation coefficients and exciting forces equal STF's
+// (test_modal_twin.cpp), its weight distribution is the one STF's loads use. A table that moves mass towards the
 // ends changes the midship VBM by several per cent; a twin on the default parabola then misses STF by as much.
 
 #include <gtest/gtest.h>
@@ -82,8 +82,9 @@ TEST(ModalWeightTable, StationMassesAreTheTables) {
 TEST(ModalWeightTable, SectionalLoadsAgreeWithStfAsCloselyAsWithoutATable) {
   const double without = largest_load_difference(build_vessel(merchant_spec()));
   const double with = largest_load_difference(merchant_with_table());
-  // Reference: STF's loads with the same table. Measured (largest over cuts, loads and frequencies): 0.68 % without a
-  // table, 0.68 % with it; the sections on the default parabola instead of the table gave 7.7 %.
+  // Reference: STF's loads with the same table. Measured (largest over cuts, loads and frequencies): 0.20 % without a
+  // table, 0.20 % with it (0.68 % both with the least-squares diffraction of test_modal_diffraction.cpp); the sections
+  // on the default parabola instead of the table gave 7.7 %.
   EXPECT_LT(without, 0.01);
   EXPECT_LT(with, without + 0.005) << "without a table " << without;
 }

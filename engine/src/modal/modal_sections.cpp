@@ -1,6 +1,7 @@
 // The modal model's sectional building blocks and its frequency-domain twin (docs/time_domain.md "Modal model").
 
 #include <Eigen/Dense>
+#include <Eigen/SVD>
 
 #include <algorithm>
 #include <cmath>
@@ -10,8 +11,8 @@
 #include <tbb/parallel_for.h>
 
 #include "modal_internal.hpp"
-#include "seaway/engine/vessel/hydrostatics.hpp"
 #include "seaway/engine/modal/modal_model.hpp"
+#include "seaway/engine/vessel/hydrostatics.hpp"
 #include "seaway/kernels/error.hpp"
 #include "seaway/spectra/dispersion.hpp"
 
@@ -208,13 +209,16 @@ void ModalSections::build_frequency_grid(double widest) {
   for (int i = 1; i <= count; ++i) grid_.push_back(omega_max * double(i) / double(count));
   a_grid_.assign(n, std::vector<Eigen::Matrix3d>(grid_.size(), Eigen::Matrix3d::Zero()));
   b_grid_ = a_grid_;
+  potential_grid_.assign(n, std::vector<std::vector<Complex>>(grid_.size()));
   // The close-fit solves are independent: in parallel over (station, frequency), each result in its slot.
   tbb::parallel_for(std::size_t(0), n * grid_.size(), [&](std::size_t task) {
     const std::size_t k = task / grid_.size(), f = task % grid_.size();
     if (stations_[k].solver < 0) return;
-    const auto c = strip_.solvers()[static_cast<std::size_t>(stations_[k].solver)].solve(grid_[f]).coefficients;
-    a_grid_[k][f] = coefficient_matrix(c, false);
-    b_grid_[k][f] = coefficient_matrix(c, true);
+    const auto solution = strip_.solvers()[static_cast<std::size_t>(stations_[k].solver)].solve(grid_[f]);
+    a_grid_[k][f] = coefficient_matrix(solution.coefficients, false);
+    b_grid_[k][f] = coefficient_matrix(solution.coefficients, true);
+    auto& potentials = potential_grid_[k][f];
+    for (const auto& mode : solution.potential) potentials.insert(potentials.end(), mode.begin(), mode.end());
   });
 }
 
@@ -278,9 +282,8 @@ void ModalSections::find_roll_frequency_and_damping() {
 // Soft restraints: k = (M + A∞)(2π/T)², b = 2 ζ √(k (M + A∞)).
 void ModalSections::build_restraints() {
   const Matrix6d inertia = mass_ + mu_total_;
-  const std::array<std::pair<int, double>, 3> springs{{{0, options_.restraint_period_surge},
-                                                       {1, options_.restraint_period_sway},
-                                                       {5, options_.restraint_period_yaw}}};
+  const std::array<std::pair<int, double>, 3> springs{
+      {{0, options_.restraint_period_surge}, {1, options_.restraint_period_sway}, {5, options_.restraint_period_yaw}}};
   for (const auto& [i, period] : springs) {
     if (!(period > 0.0) || !std::isfinite(period)) continue;
     const double k = inertia(i, i) * std::pow(2.0 * std::numbers::pi / period, 2);
@@ -363,7 +366,30 @@ Matrix3cd ModalSections::impedance_interpolated(std::size_t k, double omega_e) c
   return Complex(0.0, omega_e) * a.cast<Complex>() + b.cast<Complex>();
 }
 
-StationWave ModalSections::wave(std::size_t k, double omega, double beta) const {
+std::vector<Complex> ModalSections::radiation_potentials(std::size_t k, double omega_e, bool interpolated) const {
+  const double w = std::abs(omega_e);
+  std::vector<Complex> out;
+  if (interpolated && w > grid_.front() && w < grid_.back()) {
+    // Linear in ω between the grid points, as a' and b' in impedance_interpolated().
+    const double step = grid_[1] - grid_[0];
+    const auto i = static_cast<std::size_t>(std::floor((w - grid_.front()) / step));
+    const std::size_t lo = std::min(i, grid_.size() - 2);
+    const double t = (w - grid_[lo]) / (grid_[lo + 1] - grid_[lo]);
+    const auto &a = potential_grid_[k][lo], &b = potential_grid_[k][lo + 1];
+    out.resize(a.size());
+    for (std::size_t p = 0; p < a.size(); ++p) out[p] = (1 - t) * a[p] + t * b[p];
+  } else {
+    const auto solution = strip_.solvers()[static_cast<std::size_t>(stations_[k].solver)].solve(w);
+    for (const auto& mode : solution.potential) out.insert(out.end(), mode.begin(), mode.end());
+  }
+  // ω_e < 0 (waves overtaking the ship): the Hermitian continuation, as StripModel::sections().
+  if (omega_e < 0.0) {
+    for (auto& v : out) v = std::conj(v);
+  }
+  return out;
+}
+
+StationWave ModalSections::wave(std::size_t k, double omega, double beta, double speed, bool interpolated) const {
   StationWave out;
   const auto& s = stations_[k];
   const double g = strip_.g(), rho = strip_.rho();
@@ -374,8 +400,13 @@ StationWave ModalSections::wave(std::size_t k, double omega, double beta) const 
   out.slope = Complex(0.0, -kw * sb) * phase;
   if (s.solver < 0) return out;
   const auto& solver = strip_.solvers()[static_cast<std::size_t>(s.solver)];
-  Vector3cd projection = Vector3cd::Zero();
-  for (const auto& panel : solver.panels()) {
+  const double we = spectra::encounter_frequency(omega, kw, speed, cb);
+  const bool diffraction = we != 0.0 && std::isfinite(we);
+  const auto psi = diffraction ? radiation_potentials(k, we, interpolated) : std::vector<Complex>{};
+  const std::size_t panels = solver.panels().size();
+  Vector3cd projection = Vector3cd::Zero(), haskind = Vector3cd::Zero();
+  for (std::size_t q = 0; q < panels; ++q) {
+    const auto& panel = solver.panels()[q];
     const auto nn = generalised_normal(panel);
     const double y = panel.middle.x(), z = panel.middle.y();
     const Complex across = std::exp(Complex(0.0, -kw * y * sb));
@@ -388,11 +419,22 @@ StationWave ModalSections::wave(std::size_t k, double omega, double beta) const 
       out.froude_krylov[j] -= rho * g * wave * nn[std::size_t(j)] * panel.length;
       out.hydrostatic[j] -= rho * g * level * nn[std::size_t(j)] * panel.length;
       projection[j] -= nn[std::size_t(j)] * normal_velocity * panel.length;
+      if (diffraction) haskind[j] -= psi[std::size_t(j) * panels + q] * normal_velocity * panel.length;
     }
   }
   out.froude_krylov *= phase;
   out.hydrostatic *= phase;
   out.beta = s.gram_inv.cast<Complex>() * projection * phase;
+  if (diffraction) {
+    // Haskind's diffraction density h_D = −iω_e ρ ∫ ψ_j ∂φ0/∂n dl (STF), and β_w with −Z β_w = h_D: the
+    // least-squares β plus the correction in the range of Z (pseudo-inverse; a mode that radiates nothing,
+    // e.g. roll of a circle about its centre, keeps its least-squares amplitude).
+    const Vector3cd h_d = Complex(0.0, we) * rho * haskind * phase;
+    const Matrix3cd z = interpolated ? impedance_interpolated(k, we) : impedance(k, we);
+    Eigen::JacobiSVD<Matrix3cd> svd(z, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    svd.setThreshold(1e-10);
+    out.beta += svd.solve(Vector3cd(-h_d - z * out.beta));
+  }
   // Surge: F1 = −∫_A ∂p0/∂x dA = i k cos β ρ g ∫∫ e^{kz} e^{−iky sin β} dA (the even part in y), and its z moment.
   const auto& pts = strip_.wetted()[k].points;
   Complex area_integral{}, area_moment{};
@@ -476,7 +518,7 @@ ModalResponse ModalSections::response(double omega, double beta, double speed, b
   in.we = we, in.speed = speed;
   for (std::size_t k = 0; k < stations_.size(); ++k) {
     in.z.push_back(interpolated ? impedance_interpolated(k, we) : impedance(k, we));
-    in.waves.push_back(wave(k, omega, beta));
+    in.waves.push_back(wave(k, omega, beta, speed, interpolated));
   }
   in.b44_speed = roll_damping(speed).linear;  // B1 at this speed (Ikeda's lift and speed factors)
   // System: −ω² M X − F_ext(X) + K_r X + iω B_r X = F_wave, column by column.

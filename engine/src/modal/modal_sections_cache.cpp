@@ -2,6 +2,7 @@
 #include "seaway/engine/modal/modal_sections_cache.hpp"
 
 #include <array>
+#include <complex>
 #include <cstdio>
 #include <cstring>
 
@@ -149,6 +150,29 @@ std::vector<std::vector<Eigen::Matrix3d>> read_grid(Reader& r) {
   return grid;
 }
 
+void write_potentials(Writer& w, const std::vector<std::vector<std::vector<std::complex<double>>>>& grid) {
+  w.count(grid.size());
+  for (const auto& station : grid) {
+    w.count(station.size());
+    for (const auto& values : station) {
+      w.count(values.size());
+      w.bytes(values.data(), values.size() * sizeof(std::complex<double>));
+    }
+  }
+}
+
+std::vector<std::vector<std::vector<std::complex<double>>>> read_potentials(Reader& r) {
+  std::vector<std::vector<std::vector<std::complex<double>>>> grid(r.count());
+  for (auto& station : grid) {
+    station.resize(r.count());
+    for (auto& values : station) {
+      values.resize(r.count());
+      r.bytes(values.data(), values.size() * sizeof(std::complex<double>));
+    }
+  }
+  return grid;
+}
+
 void write_table(Writer& w, const std::vector<std::vector<double>>& table) {
   w.count(table.size());
   for (const auto& row : table) w.reals(row);
@@ -187,6 +211,7 @@ std::vector<unsigned char> ModalSectionsCodec::encode(const ModalSections& s, do
   body.reals(s.grid_);
   write_grid(body, s.a_grid_);
   write_grid(body, s.b_grid_);
+  write_potentials(body, s.potential_grid_);
   body.real(s.band_max_);
   for (const auto* m : {&s.mass_, &s.mu_total_, &s.restoring_, &s.restraint_k_, &s.restraint_b_}) body.matrix(*m);
   body.real(s.b44_fraction_linear_), body.real(s.b44_fraction_quadratic_), body.real(s.roll_frequency_);
@@ -212,6 +237,7 @@ RestoredModal ModalSectionsCodec::decode(std::span<const unsigned char> blob, co
   s.grid_ = r.reals();
   s.a_grid_ = read_grid(r);
   s.b_grid_ = read_grid(r);
+  s.potential_grid_ = read_potentials(r);
   s.band_max_ = r.real();
   for (auto* m : {&s.mass_, &s.mu_total_, &s.restoring_, &s.restraint_k_, &s.restraint_b_}) r.matrix(*m);
   s.b44_fraction_linear_ = r.real(), s.b44_fraction_quadratic_ = r.real(), s.roll_frequency_ = r.real();
@@ -228,10 +254,14 @@ RestoredModal ModalSectionsCodec::decode(std::span<const unsigned char> blob, co
   const auto& x = s.strip_.x();
   const auto& solver = s.strip_.solver_of_station();
   bool fits = s.stations_.size() == x.size() && out.kernels.size() == x.size() && s.a_grid_.size() == x.size() &&
-              s.b_grid_.size() == x.size() && s.cuts_ == vessel.cuts;
+              s.b_grid_.size() == x.size() && s.potential_grid_.size() == x.size() && s.cuts_ == vessel.cuts;
   for (std::size_t k = 0; fits && k < x.size(); ++k) {
     fits = s.stations_[k].x == x[k] && s.stations_[k].solver == solver[k] && s.a_grid_[k].size() == s.grid_.size() &&
-           s.b_grid_[k].size() == s.grid_.size();
+           s.b_grid_[k].size() == s.grid_.size() && s.potential_grid_[k].size() == s.grid_.size();
+    for (std::size_t f = 0; fits && solver[k] >= 0 && f < s.grid_.size(); ++f) {
+      fits =
+          s.potential_grid_[k][f].size() == 3 * s.strip_.solvers()[static_cast<std::size_t>(solver[k])].panels().size();
+    }
   }
   if (!fits) {
     throw CorruptCacheError("the stored stations are not those of the vessel");

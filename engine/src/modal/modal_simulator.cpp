@@ -219,7 +219,7 @@ std::vector<Complex> wave_transfer(const ModalSections& s, const std::vector<std
   const Complex iw(0.0, we);
   std::vector<Density<Complex>> d(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const auto w = s.wave(k, omega, beta);
+    const auto w = s.wave(k, omega, beta, speed, interpolated);
     auto& v = d[k];
     v.fill(Complex{});
     out[6 + 5 * s.cuts().size() + k] = w.elevation;

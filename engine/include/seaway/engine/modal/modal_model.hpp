@@ -9,14 +9,21 @@
 ///
 ///   body part  β_k = J_k η̇ + U L_k η,  J_k η̇ = (η̇2 + x η̇6, η̇3 − x η̇5, η̇4),  U L_k η = (−U η6, U η5, 0)
 ///              (the U e1·(n − N) term: the rotated normal n = N + θ × N gives e1·(n − N) = η5 N3 − η6 N2);
-///   wave part  β_w,k = G_k⁻¹ ∫ N (−u_w·n) dl, G_k = ∫ N Nᵀ dl, a transfer function per (ω, β).
+///   wave part  β_w,k with −Z_k(ω_e) β_w,k = h_D,k = −iω_e ρ ∫ ψ_k (u_w·n) dl, a transfer function per (ω, β, U):
+///              the projection of −u_w·n on N tested with the station's radiation potentials ψ_k(ω_e) (Galerkin)
+///              instead of N, so the scattering force −Z β_w is Haskind's strip-theory diffraction density
+///              exactly. It is the least-squares amplitude G_k⁻¹ ∫ N (−u_w·n) dl, G_k = ∫ N Nᵀ dl (seed 000
+///              eq. 32), plus the correction Z_k⁺ (−h_D − Z_k β_LS) (pseudo-inverse: a mode that radiates nothing
+///              keeps its least-squares amplitude). The least-squares amplitude alone loses the depth decay
+///              e^{kz} of the incident velocity: on Wigley III in beam seas at the heave peak its heave diffraction
+///              is 21–36 % below Haskind's at every station.
 ///
 /// The scattering potential φ_s = Σ_l β_l φ_l gives per station the force densities (j = sway, heave, roll)
 ///   h_k = ρ ∂_t∫φ_s n dl = −μ_k β̇_k − ∫K̇_k(t−τ) β_k(τ) dτ,   P_k = −ρ∫φ_s n dl = μ_k β_k + ∫K_k(t−τ) β_k(τ) dτ,
 /// and the generalised forces F = Σ_k w_k (J_kᵀ h_k + U L_kᵀ P_k) — the −U ∂_x terms of the scattering pressure
 /// integrated by parts (seed 000 eq. 36c/d, no transom terms). In the frequency domain K̇ → iω(a − μ) + b and
 /// K → K̇/(iω), so h = −(iω a + b) β and P = (a + b/(iω)) β: the radiation part reproduces STF Table 1 exactly
-/// and the wave part is STF's Haskind diffraction with ∂φ0/∂n replaced by its projection.
+/// and the wave part is STF's Haskind diffraction.
 
 #include <Eigen/Core>
 
@@ -27,10 +34,10 @@
 #include <vector>
 
 #include "seaway/engine/hydro2d/frank_close_fit.hpp"
-#include "seaway/engine/timedomain/integrator.hpp"
-#include "seaway/engine/vessel/mass_model.hpp"
-#include "seaway/engine/timedomain/simulator.hpp"
 #include "seaway/engine/strip/strip_theory.hpp"
+#include "seaway/engine/timedomain/integrator.hpp"
+#include "seaway/engine/timedomain/simulator.hpp"
+#include "seaway/engine/vessel/mass_model.hpp"
 #include "seaway/engine/vessel/vessel.hpp"
 #include "seaway/kernels/retardation_kernel.hpp"
 
@@ -58,7 +65,7 @@ struct ModalOptions {
 struct StationWave {
   Vector3cd froude_krylov = Vector3cd::Zero();  ///< dynamic FK on the mean contour, sway/heave/roll [N/m, N·m/m]
   Vector3cd hydrostatic = Vector3cd::Zero();  ///< −ρg∫(ζ0 + y ∂ζ/∂y) n dl: the part the clipped hydrostatics gives
-  Vector3cd beta = Vector3cd::Zero();         ///< β_w: projection of −u_w·n [m/s per m, rad/s per m]
+  Vector3cd beta = Vector3cd::Zero();         ///< β_w: projection of −u_w·n (see above) [m/s per m, rad/s per m]
   std::complex<double> surge = 0.0;           ///< surge FK per unit length [N/m per m]
   std::complex<double> surge_moment = 0.0;  ///< ∫∫ z (−∂p0/∂x) dA, the z n1 part of the pitch moment [N per m]
   std::complex<double> elevation = 0.0;     ///< ζ at (x_k, 0) [m/m]
@@ -120,8 +127,12 @@ class ModalSections {
   [[nodiscard]] Matrix3cd impedance_interpolated(std::size_t k, double omega_e) const;
   /// All stations' impedances at ω_e (exact solves).
   [[nodiscard]] std::vector<Matrix3cd> impedances(double omega_e) const;
-  /// The wave blocks of station k for wave frequency ω [rad/s], heading β [rad].
-  [[nodiscard]] StationWave wave(std::size_t k, double omega, double beta) const;
+  /// The wave blocks of station k for wave frequency ω [rad/s], heading β [rad], speed U [m/s]: β_w at the encounter
+  /// frequency with the radiation potentials and impedance of the grid (`interpolated`, as impedance_interpolated(),
+  /// exact solves outside the grid) or of exact close-fit solves (as impedance()), so that −Z β_w with that Z is
+  /// Haskind's diffraction density.
+  [[nodiscard]] StationWave wave(std::size_t k, double omega, double beta, double speed = 0.0,
+                                 bool interpolated = true) const;
 
   /// Memory kernels K̇_k, K_k sampled at dt [s]; throws InputError naming station and entry for a kernel
   /// refused by the quality gate.
@@ -167,6 +178,10 @@ class ModalSections {
   struct Restore {};
   /// Only the vessel, the options and the strip model (cheap); the codec fills every other member.
   ModalSections(const Vessel& vessel, const ModalOptions& options, Restore);
+  /// The radiation potentials ψ_j (j = sway, heave, roll) of station k at the panel middles at ω_e, mode-major,
+  /// from the grid (linear in ω) or an exact solve; conjugated for ω_e < 0.
+  [[nodiscard]] std::vector<std::complex<double>> radiation_potentials(std::size_t k, double omega_e,
+                                                                       bool interpolated) const;
   // The steps of the constructor, in order (modal_sections.cpp).
   double build_stations();
   void build_frequency_grid(double widest);
@@ -181,7 +196,8 @@ class ModalSections {
   StripModel strip_;
   std::vector<ModalStation> stations_;
   std::vector<double> grid_;
-  std::vector<std::vector<Eigen::Matrix3d>> a_grid_, b_grid_;  // [station][frequency]
+  std::vector<std::vector<Eigen::Matrix3d>> a_grid_, b_grid_;                   // [station][frequency]
+  std::vector<std::vector<std::vector<std::complex<double>>>> potential_grid_;  // [station][frequency][3 × panels]
   double band_max_ = 0;
   Matrix6d mass_ = Matrix6d::Zero(), mu_total_ = Matrix6d::Zero(), restoring_ = Matrix6d::Zero();
   Matrix6d restraint_k_ = Matrix6d::Zero(), restraint_b_ = Matrix6d::Zero();

@@ -1,18 +1,18 @@
 #pragma once
 /// \file
 /// The hydrodynamic cache of the strip modal model (docs/campaigns.md "Hydrodynamic cache", docs/db_schema.md
-/// `hydro_cache`): the expensive part of a ModalSimulator's set-up — the close-fit a'(ω), b'(ω) of every station
-/// on the kernel frequency grid, the station blocks and global matrices, and the memory kernels K̇_k, K_k at the
-/// run's dt — as a versioned binary blob with a checksum. A model restored from the blob rebuilds only the strip
-/// model (geometry, cheap) and gives bit-identical results to a freshly built one.
+/// `hydro_cache`): the expensive part of a ModalSimulator's set-up — the close-fit a'(ω), b'(ω) and radiation
+/// potentials of every station on the kernel frequency grid, the station blocks and global matrices, and the memory
+/// kernels K̇_k, K_k at the run's dt — as a versioned binary blob with a checksum. A model restored from the blob
+/// rebuilds only the strip model (geometry, cheap) and gives bit-identical results to a freshly built one.
 ///
 /// Blob layout (native byte order, little-endian on x86-64; every count an unsigned 64-bit integer, every real an
 /// IEEE-754 double):
 ///
 ///   "SWMODAL\0" (8 bytes) · format version (u32) · 0 (u32) · body size in bytes (u64) · body · FNV-1a 64 of body
 ///
-/// The body holds the stations, the a', b' grid, the global matrices, the cut weights and the station kernels, in
-/// the order of ModalSectionsCodec::encode (engine/src/modal/modal_sections_cache.cpp).
+/// The body holds the stations, the a', b' grid, the radiation potentials on it, the global matrices, the cut weights
+/// and the station kernels, in the order of ModalSectionsCodec::encode (engine/src/modal/modal_sections_cache.cpp).
 
 #include <cstdint>
 #include <span>
@@ -27,10 +27,10 @@ namespace seaway::engine {
 
 /// The version of the algorithms behind the cached data (ModalSections, ModalSections::kernels): part of every
 /// cache key. Bump it whenever a change to them alters a stored number, so no older entry is read again.
-inline constexpr int modal_build_version = 2;  // 2: station masses from the weight table
+inline constexpr int modal_build_version = 3;  // 2: station masses from the weight table; 3: Haskind β_w
 
 /// The version of the blob layout; a blob of another version is not read (it is rebuilt).
-inline constexpr std::uint32_t modal_cache_format = 2;  // 2: roll damping stored speed independent
+inline constexpr std::uint32_t modal_cache_format = 3;  // 2: roll damping speed independent; 3: potentials
 
 /// FNV-1a 64 of `bytes` [-], continuing from `hash` (the offset basis by default).
 [[nodiscard]] std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t hash = 0xcbf29ce484222325ULL);
