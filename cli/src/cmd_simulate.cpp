@@ -79,17 +79,10 @@ engine::CumminsSettings parse_settings(const SimulateArgs& args) {
   return s;
 }
 
-// dt must resolve the damping band (Nyquist π/dt above it) and the highest undamped natural frequency
-// ω_n = √(C_ii/(M_ii + A∞_ii)) (ω_n dt ≤ 1: RK4 is stable to 2.8 and accurate to ~0.1 % per period there).
+// dt must resolve the damping band and the highest undamped natural frequency: the limit of the Cummins
+// simulator (engine::CumminsSimulator::step_limit), reported with the CLI's option name.
 void check_step(const SimulateArgs& args, const engine::HydroDatabase& db, const engine::CumminsBody& body, double dt) {
-  const double band = engine::damping_band(db, body);
-  double limit = band > 0 ? std::numbers::pi / band : 1e9;
-  for (const std::size_t i : body.modes) {
-    const auto m = static_cast<Eigen::Index>(i);
-    const double a_inf = db.added_mass_infinite ? (*db.added_mass_infinite)(m, m) : db.added_mass.back()(m, m);
-    const double omega_n = std::sqrt(std::max(0.0, body.stiffness(m, m)) / (body.mass(m, m) + a_inf));
-    if (omega_n > 0) limit = std::min(limit, 1.0 / omega_n);
-  }
+  const double limit = engine::CumminsSimulator::step_limit(db, body);
   if (dt > limit) {
     throw InputError({}, "--dt", args.dt, "too large to resolve the memory kernels and natural frequencies",
                      "0 < dt <= " + shortest(std::floor(limit * 1e3) / 1e3) + " s");
@@ -113,14 +106,20 @@ double heading_of(const SimulateArgs& args) {
   return heading * std::numbers::pi / 180.0;
 }
 
-engine::ExcitationSeries excitation(const SimulateArgs& args, const engine::HydroDatabase& db,
-                                    const engine::CumminsBody& body, const engine::CumminsSettings& settings) {
-  const double heading = heading_of(args);
-  if (args.regular) {
-    const double amplitude = positive(args.amplitude, "--amplitude", "m");
-    if (args.omega.empty()) throw InputError({}, "--omega", "", "required with --regular", "> 0 rad/s");
-    return engine::regular_excitation(db, body, amplitude, positive(args.omega, "--omega", "rad/s"), heading, settings);
-  }
+/// The regular wave of --regular: amplitude [m] and frequency [rad/s].
+struct RegularWave {
+  double amplitude = 0.0, omega = 0.0;
+};
+
+RegularWave regular_wave(const SimulateArgs& args) {
+  const double amplitude = positive(args.amplitude, "--amplitude", "m");
+  if (args.omega.empty()) throw InputError({}, "--omega", "", "required with --regular", "> 0 rad/s");
+  return {amplitude, positive(args.omega, "--omega", "rad/s")};
+}
+
+/// The irregular sea of the spectrum options: one realization (--seed, --realization) on the grid of
+/// --repeat-period and --energy-fraction, at `heading` [rad].
+engine::SeaCase irregular_sea(const SimulateArgs& args, double heading) {
   if (args.spectrum.type.empty()) {
     throw InputError({}, "--type", "", "a sea spectrum or --regular is required", "a spectrum type, or --regular");
   }
@@ -130,11 +129,25 @@ engine::ExcitationSeries excitation(const SimulateArgs& args, const engine::Hydr
   const auto seed = kernels::parse_count(args.seed, "--seed", "0 <= seed < 2^64");
   const auto realization = kernels::parse_count(args.realization, "--realization", "0 <= N < 2^32");
   if (realization > 0xffffffffu) throw InputError({}, "--realization", args.realization, "too large", "0 <= N < 2^32");
-  const auto sea = spectra::draw_realization(*args.spectrum.build(), spectra::LongCrested(), discretisation,
-                                             kernels::RealizationRng(seed, 0, static_cast<std::uint32_t>(realization)));
+  engine::SeaCase sea;
+  sea.realization = spectra::draw_realization(*args.spectrum.build(), spectra::LongCrested(), discretisation,
+                                              kernels::RealizationRng(seed, 0, static_cast<std::uint32_t>(realization)));
+  sea.heading = heading;
+  sea.repeat_period = discretisation.repeat_period;
+  return sea;
+}
+
+engine::ExcitationSeries excitation(const SimulateArgs& args, const engine::HydroDatabase& db,
+                                    const engine::CumminsBody& body, const engine::CumminsSettings& settings) {
+  const double heading = heading_of(args);
+  if (args.regular) {
+    const auto wave = regular_wave(args);
+    return engine::regular_excitation(db, body, wave.amplitude, wave.omega, heading, settings);
+  }
+  const auto sea = irregular_sea(args, heading);
   spectra::SeaEnvironment environment;
   environment.g = db.g, environment.rho = db.rho;
-  return engine::synthesize_excitation(db, body, sea, heading, environment, discretisation.repeat_period, settings);
+  return engine::synthesize_excitation(db, body, sea.realization, heading, environment, sea.repeat_period, settings);
 }
 
 struct Column {
@@ -194,20 +207,20 @@ void log_statistics(Context& ctx, const engine::CumminsBody& body, const engine:
   }
 }
 
-// The strip modal-potential model of a vessel file (docs/time_domain.md "Modal simulator").
-void run_modal(const SimulateArgs& args, Context& ctx) {
-  const auto cummins = parse_settings(args);
+// The modal run's settings: the time stepping of parse_settings(), --linear and the capsize angle.
+engine::RunSettings modal_settings(const SimulateArgs& args, const engine::CumminsSettings& cummins) {
   engine::RunSettings settings;
   settings.dt = cummins.dt;
   settings.duration = cummins.duration;
   settings.ramp = cummins.ramp;
   settings.transient = cummins.transient;
   settings.linear = args.linear;
-  const double capsize = positive(args.capsize_angle, "--capsize-angle", "deg");
-  settings.capsize_angle = capsize * std::numbers::pi / 180.0;
-  const double speed = kernels::parse_number(args.speed, "--speed", ">= 0 m/s");
-  if (!(speed >= 0.0)) throw InputError({}, "--speed", args.speed, "out of range", ">= 0 m/s");
-  const auto vessel = engine::build_vessel(engine::read_vessel_file(args.vessel));
+  settings.capsize_angle = positive(args.capsize_angle, "--capsize-angle", "deg") * std::numbers::pi / 180.0;
+  return settings;
+}
+
+// The modal simulator's options: convolution, FK contour, integrator, kernel gate, initial roll, submergence.
+engine::ModalSimulatorOptions modal_options(const SimulateArgs& args, const engine::CumminsSettings& cummins) {
   engine::ModalSimulatorOptions options;
   options.direct_sum = cummins.direct_sum;
   if (args.fk_instantaneous && args.linear) {
@@ -224,6 +237,7 @@ void run_modal(const SimulateArgs& args, Context& ctx) {
     throw InputError({}, "--integrator", args.integrator, "unknown integrator", "heun or rk4");
   }
   options.model.kernel_gate_rms = positive(args.kernel_gate, "--kernel-gate", "(RMS relative error)");
+  const double capsize = positive(args.capsize_angle, "--capsize-angle", "deg");
   const double roll0 = kernels::parse_number(args.initial_roll, "--initial-roll", "|roll| < capsize angle deg");
   if (!(std::abs(roll0) < capsize)) {
     throw InputError({}, "--initial-roll", args.initial_roll, "out of range",
@@ -232,37 +246,11 @@ void run_modal(const SimulateArgs& args, Context& ctx) {
   options.initial[3] = roll0 * std::numbers::pi / 180.0;  // η4 at t = 0 (decay and parametric-roll starts)
   // The submergence correction; the simulator switches it off with --linear (every nonlinear part off).
   options.submergence_correction = args.submergence_correction;
-  const engine::ModalSimulator sim(vessel, speed, options);
-  const std::vector<std::string> outputs = args.outputs.empty() ? sim.default_outputs() : args.outputs;
-  sim.check(settings, outputs);
-  const double heading = heading_of(args);
-  auto workspace = sim.make_workspace();
-  engine::SimulationResult result;
-  if (args.regular) {
-    const double amplitude = positive(args.amplitude, "--amplitude", "m");
-    if (args.omega.empty()) throw InputError({}, "--omega", "", "required with --regular", "> 0 rad/s");
-    result =
-        sim.run_regular(amplitude, positive(args.omega, "--omega", "rad/s"), heading, settings, outputs, *workspace);
-  } else {
-    if (args.spectrum.type.empty()) {
-      throw InputError({}, "--type", "", "a sea spectrum or --regular is required", "a spectrum type, or --regular");
-    }
-    spectra::DiscretisationSettings discretisation;
-    discretisation.repeat_period = positive(args.repeat_period, "--repeat-period", "s");
-    discretisation.energy_fraction = kernels::parse_number(args.energy_fraction, "--energy-fraction", "0.5 <= f < 1");
-    const auto seed = kernels::parse_count(args.seed, "--seed", "0 <= seed < 2^64");
-    const auto realization = kernels::parse_count(args.realization, "--realization", "0 <= N < 2^32");
-    if (realization > 0xffffffffu) {
-      throw InputError({}, "--realization", args.realization, "too large", "0 <= N < 2^32");
-    }
-    engine::SeaCase sea;
-    sea.realization =
-        spectra::draw_realization(*args.spectrum.build(), spectra::LongCrested(), discretisation,
-                                  kernels::RealizationRng(seed, 0, static_cast<std::uint32_t>(realization)));
-    sea.heading = heading;
-    sea.repeat_period = discretisation.repeat_period;
-    result = sim.run(sea, settings, outputs, *workspace);
-  }
+  return options;
+}
+
+// The columns t, outputs… of a modal run as CSV.
+void write_modal_csv(Context& ctx, const engine::SimulationResult& result) {
   std::string text = "t";
   for (const auto& name : result.names) text += "," + name;
   text += "\n";
@@ -276,6 +264,11 @@ void run_modal(const SimulateArgs& args, Context& ctx) {
     if (text.size() > (1u << 20)) ctx.out << text, text.clear();
   }
   ctx.out << text;
+}
+
+// The log lines after a modal run: the still-water loads subtracted (nonlinear runs) and a failed realization.
+void log_modal_run(Context& ctx, const SimulateArgs& args, const engine::ModalSimulator& sim,
+                   const engine::RunSettings& settings, const engine::SimulationResult& result) {
   if (!settings.linear) {
     std::string still;
     for (const auto& [name, value] : sim.still_water_loads()) {
@@ -289,6 +282,29 @@ void run_modal(const SimulateArgs& args, Context& ctx) {
     ctx.log.warning("simulate: realization failed (" + std::string(engine::to_string(result.status)) +
                     "): " + result.reason + "; replay: " + args.command_line);
   }
+}
+
+// The strip modal-potential model of a vessel file (docs/time_domain.md "Modal simulator").
+void run_modal(const SimulateArgs& args, Context& ctx) {
+  const auto cummins = parse_settings(args);
+  const auto settings = modal_settings(args, cummins);
+  const double speed = kernels::parse_number(args.speed, "--speed", ">= 0 m/s");
+  if (!(speed >= 0.0)) throw InputError({}, "--speed", args.speed, "out of range", ">= 0 m/s");
+  const auto vessel = engine::build_vessel(engine::read_vessel_file(args.vessel));
+  const engine::ModalSimulator sim(vessel, speed, modal_options(args, cummins));
+  const std::vector<std::string> outputs = args.outputs.empty() ? sim.default_outputs() : args.outputs;
+  sim.check(settings, outputs);
+  const double heading = heading_of(args);
+  auto workspace = sim.make_workspace();
+  engine::SimulationResult result;
+  if (args.regular) {
+    const auto wave = regular_wave(args);
+    result = sim.run_regular(wave.amplitude, wave.omega, heading, settings, outputs, *workspace);
+  } else {
+    result = sim.run(irregular_sea(args, heading), settings, outputs, *workspace);
+  }
+  write_modal_csv(ctx, result);
+  log_modal_run(ctx, args, sim, settings, result);
 }
 
 void run_simulate(const SimulateArgs& args, Context& ctx) {

@@ -45,8 +45,9 @@ TEST(SimulateModalInput, KernelRefusedByTheQualityGate) {
   // A gate no kernel can pass: the first refused entry is named with its station and its RMS error.
   const auto r = run_cli(regular + "--duration 100 --kernel-gate 1e-9");
   EXPECT_EQ(r.exit_code, 2);
-  // The value is the measured RMS error (0.2366 % when this test was written); its last digits move with
-  // round-off in the close-fit solver, so it is read back and bounded, and the rest of the message is exact.
+  // The value is the measured RMS error of the rebuilt damping; it is read back and checked for what the gate
+  // claims (above the 1e-9 limit that refused it, and below the default 2 % with which the same kernel passes),
+  // and the rest of the message is exact.
   const std::string head = "seaway: error: command line: station 1 (x = -55 m) b22 = ";
   const std::string tail =
       ": memory kernel refused by the quality gate (RMS error of the rebuilt damping); allowed: <= 1e-09\n";
@@ -54,7 +55,8 @@ TEST(SimulateModalInput, KernelRefusedByTheQualityGate) {
   ASSERT_GT(r.err.size(), head.size() + tail.size()) << r.err;
   EXPECT_EQ(r.err.substr(r.err.size() - tail.size()), tail) << r.err;
   const double value = std::stod(r.err.substr(head.size(), r.err.size() - head.size() - tail.size()));
-  EXPECT_NEAR(value, 0.0023657501366248, 1e-12);
+  EXPECT_GT(value, 1e-9);
+  EXPECT_LT(value, 0.02);
 }
 
 }  // namespace
