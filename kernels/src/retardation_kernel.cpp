@@ -283,8 +283,8 @@ void run_check(RetardationKernel& kernel, const DampingTable& table, std::size_t
   const std::size_t cut = truncation_index(kernel.kdot, options.decay_tolerance);
   check.t_trunc = kernel.t[cut];
   const std::span<const double> t_all(kernel.t), kdot_all(kernel.kdot);
-  const auto full = rebuild_coefficients(t_all, kdot_all, 0.0, omega);
-  const auto truncated = rebuild_coefficients(t_all.first(cut + 1), kdot_all.first(cut + 1), 0.0, omega);
+  const auto full = discrete_coefficients(options.dt, kdot_all, 0.0, omega);
+  const auto truncated = discrete_coefficients(options.dt, kdot_all.first(cut + 1), 0.0, omega);
   if (table.a_inf && options.a_inf == AddedMassChoice::given_or_fit) {
     kernel.a_inf = *table.a_inf;
     kernel.a_inf_source = AddedMassSource::given;
@@ -345,6 +345,23 @@ RebuiltCoefficients rebuild_coefficients(std::span<const double> t, std::span<co
   return out;
 }
 
+RebuiltCoefficients discrete_coefficients(double dt, std::span<const double> kdot, double a_inf,
+                                          std::span<const double> omega) {
+  RebuiltCoefficients out;
+  for (double w : omega) {
+    // dt Σ_m w_m K̇_m e^{−iω m dt}, trapezoidal weights w_0 = ½, w_m = 1 (the taps of the convolution).
+    double c = kdot.empty() ? 0.0 : 0.5 * kdot[0], s = 0.0;
+    for (std::size_t m = 1; m < kdot.size(); ++m) {
+      const double wt = w * dt * static_cast<double>(m);
+      c += kdot[m] * std::cos(wt);
+      s += kdot[m] * std::sin(wt);
+    }
+    out.b.push_back(dt * c);
+    out.a.push_back(a_inf - dt * s / w);
+  }
+  return out;
+}
+
 RetardationKernel compute_retardation_kernel(const DampingTable& table, const RetardationOptions& options) {
   validate_table(table);
   if (!(options.dt > 0) || !(options.tmax > options.dt)) {
@@ -366,6 +383,22 @@ RetardationKernel compute_retardation_kernel(const DampingTable& table, const Re
   add_kernel(kernel, tail_nodes(nodes, kernel.tail, options), options, false);
   run_check(kernel, table, n, options);
   return kernel;
+}
+
+std::optional<double> passing_dt(std::span<const DampingTable> tables, const RetardationOptions& options) {
+  RetardationOptions trial = options;
+  for (int step = 1; step <= 6; ++step) {
+    // Steps of 0.8 from the refused dt, rounded down to three significant digits.
+    const double raw = options.dt * std::pow(0.8, step);
+    const double scale = std::pow(10.0, std::floor(std::log10(raw)) - 2.0);
+    trial.dt = std::floor(raw / scale) * scale;
+    if (!(trial.tmax > trial.dt)) break;
+    const bool all = std::all_of(tables.begin(), tables.end(), [&](const DampingTable& table) {
+      return compute_retardation_kernel(table, trial).check.accepted;
+    });
+    if (all) return trial.dt;
+  }
+  return std::nullopt;
 }
 
 void require_accepted(const RetardationKernel& kernel) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <numbers>
 #include <vector>
 
@@ -182,6 +183,33 @@ TEST(RetardationKernel, RefusesNegativeDiagonalDampingInTheBand) {
   }
   table.diagonal = false;  // off-diagonal damping may be negative
   EXPECT_NO_THROW((void)compute_retardation_kernel(table));
+}
+
+// The check compares the table with what the trapezoidal convolution of the samples applies. For the samples
+// K̇_m = e^{−αm dt} cos(βm dt) that sum is a geometric series: S(ω) = Σ_m K̇_m e^{−iωm dt} = ½ Σ± 1/(1 − z±),
+// z± = e^{(−α ± iβ − iω) dt}; b = dt (Re S − ½), a − A∞ = dt Im S / ω. At dt = 0.2 s it differs from the
+// continuous b(ω) by the aliasing of the damping above π/dt (Poisson summation), which the check must see.
+TEST(RetardationKernel, DiscreteCoefficientsAreTheTrapezoidalConvolutionOfTheSamples) {
+  const double dt = 0.2;
+  std::vector<double> kdot;
+  for (std::size_t m = 0; m < 400; ++m) kdot.push_back(kdot_exact(dt * static_cast<double>(m)));  // to 80 s
+  const std::vector<double> omega{0.3, 1.0, 2.0, 5.0, 10.0, 15.0};
+  const auto rebuilt = discrete_coefficients(dt, kdot, kAInf, omega);
+  for (std::size_t k = 0; k < omega.size(); ++k) {
+    std::complex<double> sum{};
+    for (double sign : {1.0, -1.0}) {
+      const auto z = std::exp(std::complex<double>(-kAlpha, sign * kBeta - omega[k]) * dt);
+      sum += 0.5 / (1.0 - z);
+    }
+    EXPECT_NEAR(rebuilt.b[k], dt * (sum.real() - 0.5), 1e-12) << omega[k];
+    EXPECT_NEAR(rebuilt.a[k], kAInf + dt * sum.imag() / omega[k], 1e-12) << omega[k];
+  }
+  // Well below the Nyquist frequency π/dt = 15.7 rad/s the sum is the continuous b plus the aliasing
+  // Σ_{n≠0} b(ω + 2πn/dt) ≈ Σ_{n≠0} α (dt/2πn)² = α dt²/12 (b ≈ α/ω² far above β; ζ(2) = π²/6), the
+  // Euler–Maclaurin end term dt²/12·|K̇'(0)| of the trapezoidal rule.
+  const double aliasing = kAlpha * dt * dt / 12.0;
+  EXPECT_NEAR(rebuilt.b[0] - b_exact(0.3), aliasing, 1e-4);
+  EXPECT_NEAR(rebuilt.b[1] - b_exact(1.0), aliasing, 1e-4);
 }
 
 // Negative diagonal damping confined to the top of the table, outside the band (a BEM artefact seen

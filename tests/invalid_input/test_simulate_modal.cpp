@@ -50,13 +50,32 @@ TEST(SimulateModalInput, KernelRefusedByTheQualityGate) {
   // and the rest of the message is exact.
   const std::string head = "seaway: error: command line: station 1 (x = -55 m) b22 = ";
   const std::string tail =
-      ": memory kernel refused by the quality gate (RMS error of the rebuilt damping); allowed: <= 1e-09\n";
+      ": memory kernel refused by the quality gate (RMS error of the rebuilt damping); allowed: <= 1e-09 (a smaller "
+      "--dt does not make the refused kernels pass)\n";
   ASSERT_EQ(r.err.rfind(head, 0), 0u) << r.err;
   ASSERT_GT(r.err.size(), head.size() + tail.size()) << r.err;
   EXPECT_EQ(r.err.substr(r.err.size() - tail.size()), tail) << r.err;
   const double value = std::stod(r.err.substr(head.size(), r.err.size() - head.size() - tail.size()));
   EXPECT_GT(value, 1e-9);
   EXPECT_LT(value, 0.02);
+}
+
+TEST(SimulateModalInput, KernelRefusedAtACoarseStepNamesAStepThatPasses) {
+  // dt = 0.39 s is inside the step limit (0.434 s, above) but the damping above the Nyquist frequency π/dt
+  // = 8.06 rad/s aliases into the band of the stations' kernels: the gate refuses, and says which dt passes.
+  const std::string run = "simulate " + vessel + " --regular --amplitude 1 --omega 0.2 --duration 60 ";
+  const auto r = run_cli(run + "--dt 0.39");
+  EXPECT_EQ(r.exit_code, 2);
+  const std::string marker = "(the refused kernels pass with --dt <= ";
+  const auto at = r.err.find(marker);
+  ASSERT_NE(at, std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("memory kernel refused by the quality gate"), std::string::npos) << r.err;
+  const double dt = std::stod(r.err.substr(at + marker.size()));
+  EXPECT_LT(dt, 0.39);
+  EXPECT_GT(dt, 0.1);
+  // The step named in the message does pass.
+  const auto pass = run_cli(run + "--dt " + std::to_string(dt));
+  EXPECT_EQ(pass.exit_code, 0) << pass.err;
 }
 
 }  // namespace

@@ -310,6 +310,18 @@ StationWave ModalSections::wave(std::size_t k, double omega, double beta) const 
   return out;
 }
 
+namespace {
+
+// Which --dt the refused entries would all pass with, for the gate's message.
+std::string passing_dt_hint(const std::vector<kernels::DampingTable>& refused,
+                            const kernels::RetardationOptions& options) {
+  const auto dt = kernels::passing_dt(refused, options);
+  if (dt) return " (the refused kernels pass with --dt <= " + format_value(*dt) + " s)";
+  return " (a smaller --dt does not make the refused kernels pass)";
+}
+
+}  // namespace
+
 std::vector<StationKernels> ModalSections::kernels(double dt) const {
   std::vector<StationKernels> out(stations_.size());
   const std::array<std::pair<int, int>, 4> pairs{{{0, 0}, {0, 2}, {2, 2}, {1, 1}}};
@@ -323,6 +335,7 @@ std::vector<StationKernels> ModalSections::kernels(double dt) const {
   options.tail_ratio = 1.02;
   options.tail_cutoff = 1e-7;
   std::vector<std::string> refused(stations_.size() * pairs.size());
+  std::vector<kernels::DampingTable> tables(refused.size());  // the refused entries' tables
   tbb::parallel_for(std::size_t(0), stations_.size() * pairs.size(), [&](std::size_t task) {
     const std::size_t k = task / pairs.size(), e = task % pairs.size();
     if (stations_[k].solver < 0) return;
@@ -347,16 +360,20 @@ std::vector<StationKernels> ModalSections::kernels(double dt) const {
         }
       }
       auto kernel = kernels::compute_retardation_kernel(table, options);
-      if (!kernel.check.accepted) refused[task] = format_value(kernel.check.rms_rel_error_b);
+      if (!kernel.check.accepted) refused[task] = format_value(kernel.check.rms_rel_error_b), tables[task] = table;
       out[k].entries[e] = std::move(kernel);
     }
   });
+  std::vector<kernels::DampingTable> refused_tables;
+  for (std::size_t task = 0; task < refused.size(); ++task) {
+    if (!refused[task].empty()) refused_tables.push_back(tables[task]);
+  }
   for (std::size_t task = 0; task < refused.size(); ++task) {
     if (refused[task].empty()) continue;
     const std::size_t k = task / pairs.size(), e = task % pairs.size();
     throw InputError({}, "station " + std::to_string(k) + " (x = " + format_value(stations_[k].x) + " m) " + names[e],
                      refused[task], "memory kernel refused by the quality gate (RMS error of the rebuilt damping)",
-                     "<= " + format_value(options.gate_rms));
+                     "<= " + format_value(options.gate_rms) + passing_dt_hint(refused_tables, options));
   }
   return out;
 }

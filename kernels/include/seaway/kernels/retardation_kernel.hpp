@@ -73,7 +73,8 @@ struct RebuiltCoefficients {
 struct KernelCheck {
   double band_min = 0;          ///< lower end of the band carrying `band_fraction` of the damping [rad/s]
   double band_max = 0;          ///< upper end [rad/s]
-  double rms_rel_error_b = 0;   ///< √(Σ(b_rebuilt − b)² / Σ b²) over the table nodes in the band
+  double rms_rel_error_b = 0;   ///< √(Σ(b_rebuilt − b)² / Σ b²) over the table nodes in the band, b_rebuilt
+                                ///< the damping the convolution of the samples applies (discrete_coefficients)
   double max_rel_error_b = 0;   ///< max |b_rebuilt − b| / max |b| in the band
   double rms_rel_error_a = 0;   ///< √(Σ(a_rebuilt − a)² / Σ a²) in the band (NaN without a)
   double max_rel_error_a = 0;   ///< max |a_rebuilt − a| / max |a| in the band (NaN without a)
@@ -110,6 +111,19 @@ struct RetardationKernel {
 /// a(ω), b(ω) at `omega` [rad/s] from K̇ sampled at `t` (piecewise-linear Filon in t, truncated at t.back()).
 [[nodiscard]] RebuiltCoefficients rebuild_coefficients(std::span<const double> t, std::span<const double> kdot,
                                                        double a_inf, std::span<const double> omega);
+
+/// a(ω), b(ω) that the discrete convolution of the samples K̇_m = K̇(m dt) applies to a harmonic velocity, the
+/// trapezoidal sum dt Σ w_m K̇_m e^{−iω m dt} (w_0 = ½, else 1, as the simulators' taps): b = its real part,
+/// a = a_inf + its imaginary part / ω. This is what the check compares with the table (aliasing of the damping
+/// above the Nyquist frequency π/dt and the truncation at t_trunc included).
+[[nodiscard]] RebuiltCoefficients discrete_coefficients(double dt, std::span<const double> kdot, double a_inf,
+                                                        std::span<const double> omega);
+
+/// The largest of dt·0.8^k (k = 1 … 6, three significant digits; dt that of `options`) at which the kernels of all
+/// `tables` pass the gate of `options`, for a message that says which time step would pass; none when no such
+/// step does (then the frequency band, the tail or the tolerance, not the sampling, is what fails).
+[[nodiscard]] std::optional<double> passing_dt(std::span<const DampingTable> tables,
+                                               const RetardationOptions& options);
 
 /// The quality gate: throws NumericalError naming the entry and why when the check refused it.
 void require_accepted(const RetardationKernel& kernel);
