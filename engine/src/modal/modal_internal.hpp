@@ -35,7 +35,25 @@ namespace seaway::engine::modal_detail {
 //  8     external pitch moment about the station point from z levers (surge FK moment, pitch restoring)
 //  9..11 P = −ρ∫φ_s n dl of sway, heave, roll (forward-speed terms)
 //  12    external surge force
-inline constexpr std::size_t kDensity = 13;
+namespace density {
+enum Slot : std::size_t {
+  inertia_surge = 0,   // m a_x
+  inertia_sway = 1,    // m a_y
+  inertia_heave = 2,   // m a_z
+  inertia_roll = 3,    // roll inertia moment
+  inertia_yaw = 4,     // yaw inertia moment
+  sway = 5,            // external sway force
+  heave = 6,           // external heave force
+  roll = 7,            // external roll moment
+  pitch = 8,           // external pitch moment about the station point from z levers
+  speed_sway = 9,      // P of sway (forward-speed terms)
+  speed_heave = 10,    // P of heave
+  speed_roll = 11,     // P of roll
+  surge = 12,          // external surge force
+  count = 13
+};
+}  // namespace density
+inline constexpr std::size_t kDensity = density::count;
 template <typename T>
 using Density = std::array<T, kDensity>;
 

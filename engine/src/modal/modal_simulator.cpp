@@ -30,6 +30,7 @@ namespace {
 using Complex = std::complex<double>;
 using modal_detail::ClipPolygon;
 using modal_detail::Density;
+namespace density = modal_detail::density;
 using Clock = std::chrono::steady_clock;
 
 const std::array<const char*, 6> dof_names{"surge", "sway", "heave", "roll", "pitch", "yaw"};
@@ -61,6 +62,10 @@ struct KernelData {
 };
 
 constexpr std::size_t kInputs = 18;
+
+// The state of the modal dynamics: η (kPosition…+5), η̇ (kVelocity…+5), ∫η dt (kIntegral…+5), then with
+// track_work the work of the non-conservative forces (kWork), then the submergence correction's states.
+enum StateSlot : std::size_t { kPosition = 0, kVelocity = 6, kIntegral = 12, kWork = 18 };
 
 KernelData assemble_kernels(const ModalSections& s, const std::vector<StationKernels>& station_kernels, double speed,
                             double dt) {
@@ -101,8 +106,8 @@ KernelData assemble_kernels(const ModalSections& s, const std::vector<StationKer
         if (kind == 0) h = -kdot[i] * jx;
         if (kind == 1) h = -kdot[i] * lx, p = kdot[i] * jx;
         (void)lx;
-        d[i][5] = h(0), d[i][6] = h(1), d[i][7] = h(2);
-        d[i][9] = p(0), d[i][10] = p(1), d[i][11] = p(2);
+        d[i][density::sway] = h(0), d[i][density::heave] = h(1), d[i][density::roll] = h(2);
+        d[i][density::speed_sway] = p(0), d[i][density::speed_heave] = p(1), d[i][density::speed_roll] = p(2);
       }
       const auto f = modal_detail::global_force(st, d, speed);
       for (std::size_t o = 0; o < 6; ++o) global[o][in][m] = half * f[o];
@@ -232,10 +237,10 @@ std::vector<Complex> wave_transfer(const ModalSections& s, const std::vector<std
     const Vector3cd h = -z * w.beta, p = z * w.beta / iw;
     Vector3cd fk = linear ? w.froude_krylov : dynamic_froude_krylov(clip_rates[k], w);
     if (fk_on_contour && !linear) fk.setZero();  // fk_instantaneous: integrated on the instantaneous contour instead
-    v[5] = h(0) + fk(0), v[6] = h(1) + fk(1), v[7] = h(2) + fk(2);
-    v[8] = w.surge_moment;
-    v[9] = p(0), v[10] = p(1), v[11] = p(2);
-    v[12] = w.surge;
+    v[density::sway] = h(0) + fk(0), v[density::heave] = h(1) + fk(1), v[density::roll] = h(2) + fk(2);
+    v[density::pitch] = w.surge_moment;
+    v[density::speed_sway] = p(0), v[density::speed_heave] = p(1), v[density::speed_roll] = p(2);
+    v[density::surge] = w.surge;
   }
   const auto f = modal_detail::global_force(st, d, speed);
   for (std::size_t i = 0; i < 6; ++i) out[i] = f[i];
@@ -279,13 +284,13 @@ class ModalDynamics final : public DynamicModel {
   }
 
   [[nodiscard]] std::size_t state_size() const override {
-    return (track_work_ ? 19 : 18) + (sub_ ? sub_->states() : 0);
+    return (track_work_ ? kWork + 1 : kWork) + (sub_ ? sub_->states() : 0);
   }
   // Submergence correction (modal_submergence_force.hpp): its states follow ours, its memory inputs and
   // outputs follow kInputs and the `memory_outputs` of the constructor. Call after set_dynamics().
   void set_submergence(const modal_detail::SubmergenceForce* sub) {
     sub_ = sub;
-    sub_state_ = track_work_ ? 19 : 18;
+    sub_state_ = track_work_ ? kWork + 1 : kWork;
     sub_mass_ = s_.mass() + s_.added_mass_infinite();
   }
   [[nodiscard]] std::span<const double> sub_extra(std::span<const double> state) const {
@@ -349,7 +354,7 @@ class ModalDynamics final : public DynamicModel {
     for (std::size_t i = 0; i < 6; ++i) {
       rates[i] = state[6 + i], rates[6 + i] = acc(Eigen::Index(i)), rates[12 + i] = state[i];
     }
-    if (track_work_) rates[18] = work_rate_;
+    if (track_work_) rates[kWork] = work_rate_;
     if (sub_) [[unlikely]]
       sub_->rates(state, sub_extra(state), rates.subspan(sub_state_));
   }
@@ -375,18 +380,18 @@ class ModalDynamics final : public DynamicModel {
       v.fill(0.0);
       const Eigen::Vector3d beta = sk.j * vel + u * sk.l * eta;
       const Eigen::Vector3d h = -sk.mu * (u * sk.l * vel), p = sk.mu * beta;
-      v[5] = h(0), v[6] = h(1), v[7] = h(2) + roll_moment * sk.mass / m.mass;
-      v[9] = p(0), v[10] = p(1), v[11] = p(2);
+      v[density::sway] = h(0), v[density::heave] = h(1), v[density::roll] = h(2) + roll_moment * sk.mass / m.mass;
+      v[density::speed_sway] = p(0), v[density::speed_heave] = p(1), v[density::speed_roll] = p(2);
       if (linear_) {
         const double b = sk.half_breadth;
-        v[6] -= rho * g * 2.0 * b * (eta(2) - sk.x * eta(4));
-        v[7] -= (rho * g * (2.0 / 3.0 * b * b * b + sk.area * sk.zb) - sk.mass * g * m.zg) * eta(3);
-        v[8] -= (rho * g * sk.area * sk.zb - sk.mass * g * m.zg) * eta(4);
+        v[density::heave] -= rho * g * 2.0 * b * (eta(2) - sk.x * eta(4));
+        v[density::roll] -= (rho * g * (2.0 / 3.0 * b * b * b + sk.area * sk.zb) - sk.mass * g * m.zg) * eta(3);
+        v[density::pitch] -= (rho * g * sk.area * sk.zb - sk.mass * g * m.zg) * eta(4);
         continue;
       }
       if (linear_part) continue;
       const auto c = have_record_ ? station_terms(k, recorded_[k], rot) : hydrostatic(k, r, j, eta, rot);
-      v[6] += c[0], v[7] += c[1], v[8] += c[2];
+      v[density::heave] += c[0], v[density::roll] += c[1], v[density::pitch] += c[2];
       if (fk_) modal_fk::add_to_density(have_record_ ? fk_recorded_[k] : fk_last_[k], sk.x, v);
     }
   }
@@ -560,13 +565,13 @@ class ModalDynamics final : public DynamicModel {
     for (std::size_t k = 0; k < st.size(); ++k) {
       auto& v = d_[k];
       const auto& sk = st[k];
-      v[0] = sk.mass * (acc(0) + m.zg * acc(4));
-      v[1] = sk.mass * (acc(1) - m.zg * acc(3) + sk.x * acc(5));
-      v[2] = sk.mass * (acc(2) - sk.x * acc(4));
-      v[3] = sk.mass * m.kxx * m.kxx * acc(3) - m.zg * v[1];
-      v[4] = sk.mass * (m.kzz * m.kzz - m.kyy * m.kyy) * acc(5);
+      v[density::inertia_surge] = sk.mass * (acc(0) + m.zg * acc(4));
+      v[density::inertia_sway] = sk.mass * (acc(1) - m.zg * acc(3) + sk.x * acc(5));
+      v[density::inertia_heave] = sk.mass * (acc(2) - sk.x * acc(4));
+      v[density::inertia_roll] = sk.mass * m.kxx * m.kxx * acc(3) - m.zg * v[density::inertia_sway];
+      v[density::inertia_yaw] = sk.mass * (m.kzz * m.kzz - m.kyy * m.kyy) * acc(5);
       const Eigen::Vector3d h = -sk.mu * (sk.j * acc);
-      v[5] += h(0), v[6] += h(1), v[7] += h(2);
+      v[density::sway] += h(0), v[density::heave] += h(1), v[density::roll] += h(2);
     }
     return d_;
   }
@@ -743,13 +748,15 @@ std::vector<std::string> ModalSimulator::default_outputs() const {
 
 namespace {
 
-// Output kinds: a motion, a load at a cut, or a point quantity.
+// Output kinds: a motion, a load at a cut, a point quantity or an energy.
+enum class PointKind { none, acc_z, relmot, motion_z, vel_z };
+enum class EnergyKind { none, kinetic_energy, nonconservative_work };
 struct OutputSpec {
-  int dof = -1;         // 0..5
-  int load = -1;        // index into the loads (5 c + q)
-  int point_kind = -1;  // 0 acc_z, 1 relmot, 2 motion_z, 3 vel_z
+  int dof = -1;   // 0..5
+  int load = -1;  // index into the loads (5 c + q)
+  PointKind point = PointKind::none;
   double px = 0, py = 0, pz = 0;
-  int energy = -1;  // 0 kinetic_energy, 1 nonconservative_work
+  EnergyKind energy = EnergyKind::none;
 };
 
 // Energy outputs, not in the default list (docs/time_domain.md "Large-angle rigid-body dynamics").
@@ -777,7 +784,7 @@ OutputSpec resolve(const std::vector<std::string>& all, const std::string& name)
   }
   for (std::size_t e = 0; e < energy_names.size(); ++e) {
     if (name == energy_names[e]) {
-      spec.energy = int(e);
+      spec.energy = e == 0 ? EnergyKind::kinetic_energy : EnergyKind::nonconservative_work;
       return spec;
     }
   }
@@ -786,15 +793,15 @@ OutputSpec resolve(const std::vector<std::string>& all, const std::string& name)
     const std::string kind = name.substr(0, at), where = name.substr(at + 1);
     double v[3] = {0, 0, 0};
     if (kind == "relmot" && parse_point(where, 2, v))
-      spec.point_kind = 1;
+      spec.point = PointKind::relmot;
     else if (kind == "acc_z" && parse_point(where, 3, v))
-      spec.point_kind = 0;
+      spec.point = PointKind::acc_z;
     else if (kind == "z" && parse_point(where, 3, v))
-      spec.point_kind = 2;
+      spec.point = PointKind::motion_z;
     else if (kind == "vel_z" && parse_point(where, 3, v))
-      spec.point_kind = 3;
+      spec.point = PointKind::vel_z;
     spec.px = v[0], spec.py = v[1], spec.pz = v[2];
-    if (spec.point_kind >= 0) return spec;
+    if (spec.point != PointKind::none) return spec;
   }
   std::string allowed;
   for (const auto& a : all) allowed += (allowed.empty() ? "" : ", ") + a;
@@ -860,14 +867,14 @@ namespace {
 // One output of the twin's response r (point outputs from the rigid-body RAOs, small angles).
 Complex output_of_response(const OutputSpec& spec, const ModalResponse& r, double omega, double heading, double g) {
   if (spec.dof >= 0) return r.rao(spec.dof);
-  if (spec.energy >= 0) return Complex{};  // quadratic in the motion: no first-order part
+  if (spec.energy != EnergyKind::none) return Complex{};  // quadratic in the motion: no first-order part
   if (spec.load >= 0) return r.loads[std::size_t(spec.load / 5)][std::size_t(spec.load % 5)];
   // Points: z = η3 + y η4 − x η5 (small angles); relmot = ζ(x, y) − z.
   const Complex zp = r.rao(2) + spec.py * r.rao(3) - spec.px * r.rao(4);
   const double we = r.omega_e;
-  if (spec.point_kind == 2) return zp;
-  if (spec.point_kind == 3) return Complex(0.0, we) * zp;
-  if (spec.point_kind == 0) return -we * we * zp;
+  if (spec.point == PointKind::motion_z) return zp;
+  if (spec.point == PointKind::vel_z) return Complex(0.0, we) * zp;
+  if (spec.point == PointKind::acc_z) return -we * we * zp;
   const double k = omega * omega / g;
   const Complex zeta = std::exp(Complex(0.0, -k * (spec.px * std::cos(heading) + spec.py * std::sin(heading))));
   return zeta - zp;
@@ -903,7 +910,7 @@ std::vector<std::pair<std::string, double>> ModalSimulator::still_water_loads() 
     d[k].fill(0.0);
     const auto cut = clip_section(cache_->polygons[k].points, Eigen::Vector2d(0.0, 1.0), 0.0);
     const double buoyancy = rho * g * cut.area, weight = st[k].mass * g;
-    d[k][6] = buoyancy - weight;  // upright: no lever about the station (d8 = 0), no roll moment
+    d[k][density::heave] = buoyancy - weight;  // upright: no lever about the station (d8 = 0), no roll moment
   }
   (void)m;
   std::vector<std::pair<std::string, double>> out;
@@ -914,118 +921,170 @@ std::vector<std::pair<std::string, double>> ModalSimulator::still_water_loads() 
   return out;
 }
 
+// The wave inputs of one irregular realization (ModalSimulator::run): the transfer functions of every wave
+// quantity per component (tabulated in long-crested seas), their synthesis into series through the FFT path,
+// and the incident-pressure series of the instantaneous-contour FK option.
+class ModalSimulator::WaveSynthesis {
+ public:
+  WaveSynthesis(const ModalSimulator& sim, const SeaCase& sea, const RunSettings& settings,
+                std::span<const std::string> outputs, ModalWorkspace& ws)
+      : sim_(sim),
+        ws_(ws),
+        dt_(settings.dt),
+        linear_(settings.linear),
+        want_surface_(!settings.linear || std::any_of(outputs.begin(), outputs.end(), [](const std::string& name) {
+                        return name.rfind("relmot@", 0) == 0;
+                      })),
+        // The stepper reads up to t = duration + 3 dt. The sea is T_repeat-periodic (encounter frequencies on
+        // the grid m 2π/T_repeat), so samples past T_repeat are its periodic continuation.
+        needed_(static_cast<std::size_t>(std::floor((settings.duration + 3.0 * settings.dt) / settings.dt + 1e-9)) +
+                1),
+        grid_(spectra::make_synthesis_grid(std::min(sea.repeat_period, settings.duration + 3.0 * settings.dt),
+                                           settings.dt, sea.repeat_period, "--")),
+        encounter_(sea.realization, sim.speed_, sea.heading, environment(sim.sections_), grid_, "--"),
+        elevation_(spectra::wave_coefficients(encounter_, spectra::WaveQuantity::elevation, {})),
+        n_(sim.sections_.stations().size()),
+        nl_(5 * sim.sections_.cuts().size()),
+        betas_(sim.options_.submergence_correction && !settings.linear),  // station β_w series
+        quantities_(6 + nl_ + (want_surface_ ? 2 * n_ : 0) + (betas_ ? 3 * n_ : 0)) {}
+
+  // The series of every wave quantity into `wave`.
+  void synthesise(Wave& wave) {
+    transfer_coefficients();
+    synthesizer_ = &ws_.synthesizer_for(grid_);
+    wave.half_step = 0.5 * dt_;
+    wave.midpoints = true;
+    for (std::size_t q = 0; q < 6; ++q) wave.global.push_back(series(q));
+    for (std::size_t q = 0; q < nl_; ++q) wave.loads.push_back(series(6 + q));
+    if (want_surface_) {
+      for (std::size_t k = 0; k < n_; ++k) wave.zeta.push_back(series(6 + nl_ + k));
+      for (std::size_t k = 0; k < n_; ++k) wave.slope.push_back(series(6 + nl_ + n_ + k));
+    }
+    if (sim_.options_.fk_instantaneous && !linear_) pressure_series(wave);
+    for (std::size_t q = 0; betas_ && q < 3 * n_; ++q) wave.beta.push_back(series(6 + nl_ + 2 * n_ + q));
+  }
+
+ private:
+  static spectra::SeaEnvironment environment(const ModalSections& s) {
+    spectra::SeaEnvironment environment;
+    environment.g = s.strip().g(), environment.rho = s.strip().rho();
+    return environment;
+  }
+
+  // The component coefficients of every quantity, elevation coefficient times transfer function, into
+  // ws.coefficients. Long-crested seas with many components: the transfer functions are tabulated on a
+  // uniform ω grid of step 0.004 rad/s and interpolated linearly (the phase e^{−ikx cos β} moves by ≤ 0.06
+  // rad per step at ω = 1 rad/s over a 120 m hull: interpolation error ≤ 0.05 %); otherwise evaluated per
+  // component.
+  void transfer_coefficients() {
+    auto& c = ws_.coefficients;
+    c.resize(quantities_);
+    for (auto& cq : c) cq.resize(elevation_.size());
+    const auto& comps = encounter_.components();
+    const bool one_heading = std::all_of(comps.begin(), comps.end(), [&](const spectra::PlacedComponent& p) {
+      return p.heading == comps.front().heading;
+    });
+    constexpr double table_step = 0.004;
+    const double lo = comps.empty() ? 0.0 : comps.front().wave.omega;
+    const double hi = comps.empty() ? 0.0 : comps.back().wave.omega;
+    const auto nodes = static_cast<std::size_t>(std::ceil((hi - lo) / table_step)) + 2;
+    if (one_heading && 2 * nodes < comps.size()) {
+      const WaveTable& table = *wave_table({comps.front().heading, lo, nodes, linear_, betas_}, table_step);
+      for (std::size_t i = 0; i < comps.size(); ++i) {
+        const double f = (comps[i].wave.omega - lo) / table_step;
+        const std::size_t m = std::min(static_cast<std::size_t>(f), nodes - 2);
+        const double t = f - double(m);
+        for (std::size_t q = 0; q < quantities_; ++q) {
+          c[q][i] = elevation_[i] * ((1.0 - t) * table[m][q] + t * table[m + 1][q]);
+        }
+      }
+    } else {
+      for (std::size_t i = 0; i < comps.size(); ++i) {
+        const auto h = wave_transfer(sim_.sections_, sim_.cache_->clip_rates, comps[i].wave.omega, comps[i].heading,
+                                     sim_.speed_, linear_, true, sim_.options_.fk_instantaneous, betas_);
+        for (std::size_t q = 0; q < quantities_; ++q) c[q][i] = elevation_[i] * h[q];
+      }
+    }
+  }
+
+  // The transfer-function table of `key` from the cache, built (and cached) if it is not there.
+  std::shared_ptr<const WaveTable> wave_table(const WaveTableKey& key, double table_step) const {
+    auto& cache = *sim_.cache_;
+    {
+      std::lock_guard lock(cache.mutex);
+      for (const auto& [k, t] : cache.wave_tables) {
+        if (k == key) return t;
+      }
+    }
+    auto built = std::make_shared<WaveTable>(key.nodes);
+    for (std::size_t m = 0; m < key.nodes; ++m) {
+      (*built)[m] = wave_transfer(sim_.sections_, cache.clip_rates, key.lo + double(m) * table_step, key.heading,
+                                  sim_.speed_, key.linear, true, sim_.options_.fk_instantaneous, key.betas);
+    }
+    std::lock_guard lock(cache.mutex);
+    auto& tables = cache.wave_tables;
+    if (tables.size() == Cache::kWaveTables) tables.erase(tables.begin());
+    tables.emplace_back(key, built);
+    return built;
+  }
+
+  // The series of quantity q, continued periodically to the samples needed. A quantity whose transfer
+  // function vanishes for every component (e.g. sway in head seas) stays empty.
+  std::vector<double> series(std::size_t q) {
+    const auto& c = ws_.coefficients[q];
+    std::vector<double> out;
+    if (std::all_of(c.begin(), c.end(), [](const Complex& v) { return v == Complex{}; })) return out;
+    out = ws_.take_series();
+    out.resize(grid_.samples);  // every sample is overwritten by synthesize()
+    synthesizer_->synthesize(encounter_, c, out);
+    for (std::size_t i = out.size(); i < needed_; ++i) out.push_back(out[i - grid_.fft_length]);
+    return out;
+  }
+
+  // The incident-pressure series (modal_fk_instantaneous.hpp).
+  void pressure_series(Wave& wave) {
+    const auto& comps = encounter_.components();
+    const auto& sections = sim_.sections_;
+    const bool lateral =
+        std::any_of(comps.begin(), comps.end(), [](const auto& p) { return std::sin(p.heading) != 0.0; });
+    const auto box = modal_fk::make_box(sim_.cache_->polygons, wave.zeta, wave.slope, sections.vessel().hull.length,
+                                        sim_.options_.fk_depth_nodes, sim_.options_.fk_lateral_nodes, lateral);
+    const double rho_g = sections.strip().rho() * sections.strip().g();
+    wave.fk = modal_fk::synthesise(
+        box, rho_g, n_, comps.size(), wave.half_step, wave.midpoints,
+        [&](std::size_t i, std::size_t k, std::span<Complex> h) {
+          modal_fk::transfer(box, comps[i].k, comps[i].heading, sections.stations()[k].x, rho_g, h);
+          for (auto& v : h) v *= elevation_[i];
+        },
+        [&](const std::vector<Complex>& coefficients) {
+          std::vector<double> out(grid_.samples);
+          synthesizer_->synthesize(encounter_, coefficients, out);
+          for (std::size_t i = out.size(); i < needed_; ++i) out.push_back(out[i - grid_.fft_length]);
+          return out;
+        });
+  }
+
+  const ModalSimulator& sim_;
+  ModalWorkspace& ws_;
+  double dt_;
+  bool linear_, want_surface_;
+  std::size_t needed_;
+  spectra::SynthesisGrid grid_;
+  spectra::EncounterSea encounter_;
+  std::vector<Complex> elevation_;
+  std::size_t n_, nl_;
+  bool betas_;
+  std::size_t quantities_;
+  spectra::Synthesizer* synthesizer_ = nullptr;
+};
+
 SimulationResult ModalSimulator::run(const SeaCase& sea, const RunSettings& settings,
                                      std::span<const std::string> outputs, SimulatorWorkspace& workspace) const {
   check(settings, outputs);
   const auto start = Clock::now();
   auto& ws = dynamic_cast<ModalWorkspace&>(workspace);
   Wave wave;
-  const bool linear = settings.linear;
-  const bool want_surface = !linear || std::any_of(outputs.begin(), outputs.end(), [](const std::string& name) {
-    return name.rfind("relmot@", 0) == 0;
-  });
-  // The stepper reads up to t = duration + 3 dt. The sea is T_repeat-periodic (encounter frequencies on the
-  // grid m 2π/T_repeat), so samples past T_repeat are its periodic continuation.
-  const double span = settings.duration + 3.0 * settings.dt;
-  const auto needed = static_cast<std::size_t>(std::floor(span / settings.dt + 1e-9)) + 1;
-  const double extent = std::min(sea.repeat_period, span);
-  const auto grid = spectra::make_synthesis_grid(extent, settings.dt, sea.repeat_period, "--");
-  spectra::SeaEnvironment environment;
-  environment.g = sections_.strip().g(), environment.rho = sections_.strip().rho();
-  const spectra::EncounterSea encounter(sea.realization, speed_, sea.heading, environment, grid, "--");
-  const auto elevation = spectra::wave_coefficients(encounter, spectra::WaveQuantity::elevation, {});
-  const std::size_t n = sections_.stations().size(), nl = 5 * sections_.cuts().size();
-  const bool betas = options_.submergence_correction && !linear;  // station β_w series (submergence correction)
-  const std::size_t quantities = 6 + nl + (want_surface ? 2 * n : 0) + (betas ? 3 * n : 0);
-  auto& c = ws.coefficients;
-  c.resize(quantities);
-  for (auto& cq : c) cq.resize(elevation.size());
-  // Long-crested seas with many components: the transfer functions are tabulated on a uniform ω grid of
-  // step 0.004 rad/s and interpolated linearly (the phase e^{−ikx cos β} moves by ≤ 0.06 rad per step at
-  // ω = 1 rad/s over a 120 m hull: interpolation error ≤ 0.05 %); otherwise evaluated per component.
-  const auto& comps = encounter.components();
-  const bool one_heading = std::all_of(comps.begin(), comps.end(), [&](const spectra::PlacedComponent& p) {
-    return p.heading == comps.front().heading;
-  });
-  constexpr double table_step = 0.004;
-  const double lo = comps.empty() ? 0.0 : comps.front().wave.omega, hi = comps.empty() ? 0.0 : comps.back().wave.omega;
-  const auto nodes = static_cast<std::size_t>(std::ceil((hi - lo) / table_step)) + 2;
-  if (one_heading && 2 * nodes < comps.size()) {
-    const WaveTableKey key{comps.front().heading, lo, nodes, linear, betas};
-    std::shared_ptr<const WaveTable> cached;
-    {
-      std::lock_guard lock(cache_->mutex);
-      for (const auto& [k, t] : cache_->wave_tables) {
-        if (k == key) cached = t;
-      }
-    }
-    if (!cached) {
-      auto built = std::make_shared<WaveTable>(nodes);
-      for (std::size_t m = 0; m < nodes; ++m) {
-        (*built)[m] = wave_transfer(sections_, cache_->clip_rates, lo + double(m) * table_step, key.heading, speed_,
-                                    linear, true, options_.fk_instantaneous, betas);
-      }
-      cached = built;
-      std::lock_guard lock(cache_->mutex);
-      auto& tables = cache_->wave_tables;
-      if (tables.size() == Cache::kWaveTables) tables.erase(tables.begin());
-      tables.emplace_back(key, cached);
-    }
-    const WaveTable& table = *cached;
-    for (std::size_t i = 0; i < comps.size(); ++i) {
-      const double f = (comps[i].wave.omega - lo) / table_step;
-      const std::size_t m = std::min(static_cast<std::size_t>(f), nodes - 2);
-      const double t = f - double(m);
-      for (std::size_t q = 0; q < quantities; ++q) {
-        c[q][i] = elevation[i] * ((1.0 - t) * table[m][q] + t * table[m + 1][q]);
-      }
-    }
-  } else {
-    for (std::size_t i = 0; i < comps.size(); ++i) {
-      const auto h = wave_transfer(sections_, cache_->clip_rates, comps[i].wave.omega, comps[i].heading, speed_, linear,
-                                   true, options_.fk_instantaneous, betas);
-      for (std::size_t q = 0; q < quantities; ++q) c[q][i] = elevation[i] * h[q];
-    }
-  }
-  spectra::Synthesizer& synthesizer = ws.synthesizer_for(grid);
-  // A quantity whose transfer function vanishes for every component (e.g. sway in head seas) stays empty.
-  auto synth = [&](std::size_t q) {
-    std::vector<double> out;
-    if (std::all_of(c[q].begin(), c[q].end(), [](const Complex& v) { return v == Complex{}; })) return out;
-    out = ws.take_series();
-    out.resize(grid.samples);  // every sample is overwritten by synthesize()
-    synthesizer.synthesize(encounter, c[q], out);
-    for (std::size_t i = out.size(); i < needed; ++i) out.push_back(out[i - grid.fft_length]);
-    return out;
-  };
-  wave.half_step = 0.5 * settings.dt;
-  wave.midpoints = true;
-  for (std::size_t q = 0; q < 6; ++q) wave.global.push_back(synth(q));
-  for (std::size_t q = 0; q < nl; ++q) wave.loads.push_back(synth(6 + q));
-  if (want_surface) {
-    for (std::size_t k = 0; k < n; ++k) wave.zeta.push_back(synth(6 + nl + k));
-    for (std::size_t k = 0; k < n; ++k) wave.slope.push_back(synth(6 + nl + n + k));
-  }
-  if (options_.fk_instantaneous && !linear) {  // the incident-pressure series (modal_fk_instantaneous.hpp)
-    const bool lateral =
-        std::any_of(comps.begin(), comps.end(), [](const auto& p) { return std::sin(p.heading) != 0.0; });
-    const auto box = modal_fk::make_box(cache_->polygons, wave.zeta, wave.slope, sections_.vessel().hull.length,
-                                        options_.fk_depth_nodes, options_.fk_lateral_nodes, lateral);
-    const double rho_g = sections_.strip().rho() * sections_.strip().g();
-    wave.fk = modal_fk::synthesise(
-        box, rho_g, n, comps.size(), wave.half_step, wave.midpoints,
-        [&](std::size_t i, std::size_t k, std::span<Complex> h) {
-          modal_fk::transfer(box, comps[i].k, comps[i].heading, sections_.stations()[k].x, rho_g, h);
-          for (auto& v : h) v *= elevation[i];
-        },
-        [&](const std::vector<Complex>& coefficients) {
-          std::vector<double> out(grid.samples);
-          synthesizer.synthesize(encounter, coefficients, out);
-          for (std::size_t i = out.size(); i < needed; ++i) out.push_back(out[i - grid.fft_length]);
-          return out;
-        });
-  }
-  for (std::size_t q = 0; betas && q < 3 * n; ++q) wave.beta.push_back(synth(6 + nl + 2 * n + q));
+  WaveSynthesis(*this, sea, settings, outputs, ws).synthesise(wave);
   wave.synthesis_seconds = seconds_since(start);
   auto result = integrate(wave, settings, outputs, workspace);
   for (auto* set : {&wave.global, &wave.loads, &wave.zeta, &wave.slope, &wave.beta}) ws.give_back(*set);
@@ -1081,233 +1140,297 @@ SimulationResult ModalSimulator::run_regular(double amplitude, double omega, dou
   return integrate(wave, settings, outputs, workspace);
 }
 
-SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& settings,
-                                           std::span<const std::string> outputs, SimulatorWorkspace& workspace) const {
-  const auto start = Clock::now();
-  auto& timings = dynamic_cast<ModalWorkspace&>(workspace).timings;
-  std::shared_ptr<const KernelData> kd;
-  {
-    std::lock_guard lock(cache_->mutex);
-    kd = cache_->kernels.at(settings.dt);
+// One integration of the equations of motion over a synthesised wave (ModalSimulator::integrate): the set-up
+// of the model, its memory engines and the submergence correction, then per step the failure checks, the step
+// and the outputs at t_n from the saved state, and after the run the loads' memory.
+class ModalSimulator::Integration {
+ public:
+  Integration(const ModalSimulator& sim, const Wave& wave, const RunSettings& settings,
+              std::span<const std::string> outputs, SimulatorWorkspace& workspace)
+      : sim_(sim),
+        sections_(sim.sections_),
+        wave_(wave),
+        settings_(settings),
+        ws_(dynamic_cast<ModalWorkspace&>(workspace)),
+        kd_(kernel_data(sim, settings.dt)),
+        nl_(5 * sim.sections_.cuts().size()),
+        model_(sim.sections_, sim.speed_, settings.linear, sim.cache_->polygons, wave.global, wave.zeta, wave.slope,
+               wave.half_step, wave.midpoints, settings.ramp, kMemoryOutputs) {
+    resolve_outputs(outputs);
+    const bool want_energy =
+        std::any_of(specs_.begin(), specs_.end(), [](const OutputSpec& s) { return s.energy != EnergyKind::none; });
+    model_.set_dynamics(sim.options_.large_angle_dynamics, want_energy);
+    if (sim.options_.fk_instantaneous && !settings.linear) model_.set_fk(&wave.fk);
+    make_memory();
+    stepper_ = make_stepper(sim.options_.integrator, model_, settings.dt);
+    result_.names = names_;
+    result_.dt = settings.dt;
+    steps_ = static_cast<std::size_t>(std::llround(settings.duration / settings.dt));
+    result_.series = workspace.take_series(names_.size(), steps_ + 1);  // recycled by the caller where it can
+    state_.assign(model_.state_size(), 0.0);
+    std::copy(sim.options_.initial.begin(), sim.options_.initial.end(), state_.begin());
+    y_.assign(model_.memory_outputs(), 0.0), u_.assign(model_.memory_inputs(), 0.0), saved_.resize(state_.size());
+    loads_.assign(nl_, 0.0), y_loads_.assign(nl_, 0.0);
   }
-  const auto all = this->outputs();
-  std::vector<std::string> names(outputs.begin(), outputs.end());
-  if (names.empty()) names = default_outputs();
-  std::vector<OutputSpec> specs;
-  for (const auto& name : names) specs.push_back(resolve(all, name));
-  const std::size_t nl = 5 * sections_.cuts().size();
-  const bool need_loads = std::any_of(specs.begin(), specs.end(), [](const OutputSpec& s) { return s.load >= 0; });
-  // The streamed engine carries the six global memory forces only (outputs 0..5), which the dynamics need at
-  // every stage. The loads' memory y_loads[n] = Δt Σ_k Σ_m K_k[m] x_j(k)[n − m], with x[n] the memory input of
-  // the saved state at t_n, is needed at the step times only: the inputs are stored per step and convolved
-  // once after the run (kd->load_series), then added to the loads (rotated to body axes in the nonlinear
-  // model). The direct-sum mode (the benchmark's reference) keeps a DirectConvolution of the loads, evaluated
-  // and committed once per step.
-  const auto& memory_kernels = kd->global;
-  constexpr std::size_t memory_outputs = 6;
-  auto& ws = dynamic_cast<ModalWorkspace&>(workspace);
-  const bool loads_after_run = need_loads && !options_.direct_sum && kd->load_series;
-  ModalDynamics model(sections_, speed_, settings.linear, cache_->polygons, wave.global, wave.zeta, wave.slope,
-                      wave.half_step, wave.midpoints, settings.ramp, memory_outputs);
-  const bool want_energy = std::any_of(specs.begin(), specs.end(), [](const OutputSpec& s) { return s.energy >= 0; });
-  model.set_dynamics(options_.large_angle_dynamics, want_energy);
-  if (options_.fk_instantaneous && !settings.linear) model.set_fk(&wave.fk);
-  // Submergence correction: its per-station kernels appended to the engine's (inputs from kInputs, outputs
-  // from memory_outputs on; modal_submergence_force.hpp).
-  std::unique_ptr<modal_detail::SubmergenceForce> submergence;
-  std::vector<kernels::ConvolutionKernel> corrected_kernels;
-  if (options_.submergence_correction && !settings.linear) {
-    submergence = std::make_unique<modal_detail::SubmergenceForce>(
-        sections_, cache_->norms, speed_, wave.beta, wave.zeta, wave.slope, wave.half_step, wave.midpoints,
-        settings.ramp, options_.submergence_unit_factors);
-    model.set_submergence(submergence.get());
-    corrected_kernels = memory_kernels;
-    auto extra = submergence->kernels(*station_kernels(settings.dt), kInputs, memory_outputs);
-    std::move(extra.begin(), extra.end(), std::back_inserter(corrected_kernels));
-  }
-  const auto& engine_kernels = submergence ? corrected_kernels : memory_kernels;
-  MemoryConvolution memory;
-  if (!engine_kernels.empty()) {
-    const std::size_t inputs = model.memory_inputs(), all_outputs = model.memory_outputs();
-    if (options_.direct_sum) {
-      memory = MemoryConvolution(kernels::DirectConvolution(inputs, all_outputs, engine_kernels, settings.dt));
-    } else {
-      memory = MemoryConvolution(kernels::PartitionedConvolution(inputs, all_outputs, engine_kernels, settings.dt));
+
+  // The steps t_n = n dt, n = 0 … steps, until the end or a failure.
+  void run_steps() {
+    for (std::size_t n = 0;; ++n) {
+      const double t = double(n) * settings_.dt;
+      result_.end_time = t;
+      if (failed(t)) break;
+      advance(n, t);
+      write_outputs(n, t);
+      if (n == steps_) break;
     }
   }
-  MemoryConvolution load_memory;
-  if (need_loads && options_.direct_sum && !kd->loads.empty()) {
-    load_memory = MemoryConvolution(kernels::DirectConvolution(kInputs, nl, kd->loads, settings.dt));
-  }
-  if (loads_after_run) {
-    ws.load_inputs.resize(kInputs);
-    for (auto& series : ws.load_inputs) series.clear();
-    ws.load_angles.clear();
-  }
-  const auto stepper = make_stepper(options_.integrator, model, settings.dt);
-  SimulationResult result;
-  result.names = names;
-  result.dt = settings.dt;
-  const auto steps = static_cast<std::size_t>(std::llround(settings.duration / settings.dt));
-  result.series = workspace.take_series(names.size(), steps + 1);  // recycled by the caller where it can
-  std::vector<double> state(model.state_size(), 0.0);
-  std::copy(options_.initial.begin(), options_.initial.end(), state.begin());
-  std::vector<double> y(model.memory_outputs(), 0.0), u(model.memory_inputs(), 0.0), saved(state.size()),
-      loads(nl, 0.0), y_loads(nl, 0.0);
-  double conv_seconds = 0;
-  constexpr std::size_t kTimingStride = 5;  // the split is measured on every 5th step and scaled (odd: the
-  // convolution engine does its block work on steps n ≡ −1 mod 2^k, which an even stride would never sample)
-  for (std::size_t n = 0;; ++n) {
-    const double t = double(n) * settings.dt;
-    result.end_time = t;
-    // Failures end the run with a status.
-    for (std::size_t i = 0; i < 12; ++i) {
-      if (!std::isfinite(state[i])) {
-        result.status = RunStatus::non_finite;
-        result.reason = "non-finite state at t = " + format_value(t) + " s";
-      } else if (i < 6 && std::abs(state[i]) > options_.divergence) {
-        result.status = RunStatus::diverged;
-        result.reason = "divergence (|" + std::string(dof_names[i]) + "| > " + format_value(options_.divergence) +
-                        ") at t = " + format_value(t) + " s";
-      }
-      if (result.status != RunStatus::completed) break;
-    }
-    if (result.status == RunStatus::completed && std::abs(state[3]) > settings.capsize_angle) {
-      result.status = RunStatus::capsized;
-      result.reason = "capsize: |roll| = " + format_value(std::abs(state[3]) * 180.0 / std::numbers::pi) + " deg > " +
-                      format_value(settings.capsize_angle * 180.0 / std::numbers::pi) +
-                      " deg at t = " + format_value(t) + " s";
-    }
-    if (result.status != RunStatus::completed) break;
-    std::copy(state.begin(), state.end(), saved.begin());
-    model.timed_ = n % kTimingStride == 0;
-    const auto c0 = model.timed_ ? Clock::now() : Clock::time_point{};
-    const double before = model.derivative_seconds_;
-    model.record_ = true, model.have_record_ = false;
-    if (n < steps) stepper->step(model, t, state, memory, y);
-    model.record_ = false;
-    if (model.timed_) conv_seconds += seconds_since(c0) - (model.derivative_seconds_ - before);
-    // Outputs at t from the saved state.
-    Eigen::Matrix<double, 6, 1> acc;
-    if (n == steps && memory.active()) {
-      model.memory_input(saved, u);
-      memory.evaluate(u, y);
-    }
-    if (model.have_record_) {
-      acc = model.recorded_acc_;
-    } else {
-      model.evaluate(t, saved, y, acc);
-    }
-    model.fill_densities(t, saved, false);
-    model.have_record_ = false;
-    const auto& d = model.densities_with(acc);
-    if (submergence) model.add_submergence_densities(saved, y, acc);
-    const double r = ramp_factor(t, settings.ramp);
-    const auto j = static_cast<std::size_t>(std::llround(t / wave.half_step));
-    if (need_loads) {
-      if (load_memory.active()) {
-        const auto c1 = model.timed_ ? Clock::now() : Clock::time_point{};
-        model.memory_input(saved, u);
-        load_memory.evaluate(u, y_loads);
-        load_memory.commit(u);
-        if (model.timed_) conv_seconds += seconds_since(c1);
-      } else if (loads_after_run) {  // y_loads stays 0 here; the memory part is added after the run
-        model.memory_input(saved, u);
-        for (std::size_t input : kd->load_series->used_inputs()) ws.load_inputs[input].push_back(u[input]);
-        if (!settings.linear) ws.load_angles.insert(ws.load_angles.end(), saved.begin() + 3, saved.begin() + 6);
-      }
-      for (std::size_t c = 0; c < sections_.cuts().size(); ++c) {
-        const auto l = modal_detail::cut_loads(sections_, c, d, speed_);
-        for (std::size_t q = 0; q < 5; ++q) {
-          const std::size_t i = 5 * c + q;
-          loads[i] = l[q] + y_loads[i] + r * modal_detail::sample(wave.loads[i], j, wave.midpoints);
-        }
-      }
-      // Nonlinear model: the loads in body axes, F_b = Rᵀ F and M_b = Rᵀ M of the force and moment vectors
-      // (vsf, hsf, tm, vbm, hbm) = (F_z, F_y, M_x, M_y, M_z); the axial force F_x (inertia minus the station
-      // surge densities forward of the cut) enters only through pitch and yaw.
-      if (!settings.linear) {
-        const Eigen::Matrix3d rt = rotation_matrix(EulerAngles(saved[3], saved[4], saved[5])).transpose();
-        for (std::size_t c = 0; c < sections_.cuts().size(); ++c) {
-          double axial = 0;
-          for (std::size_t k = 0; k < d.size(); ++k) axial += sections_.cut_integral()[c][k] * (d[k][0] - d[k][12]);
-          loads_to_body_axes(rt, axial, &loads[5 * c]);
-        }
-      }
-      // The still-water part (calm water at rest) is subtracted: it is reported by still_water_loads().
-      if (!settings.linear) {
-        for (std::size_t i = 0; i < nl; ++i) loads[i] -= still_water_[i];
-      }
-    }
-    for (std::size_t o = 0; o < specs.size(); ++o) {
-      const auto& sp = specs[o];
-      double value = 0;
-      if (sp.dof >= 0)
-        value = saved[std::size_t(sp.dof)];
-      else if (sp.energy == 0)
-        value = model.kinetic_energy(saved);
-      else if (sp.energy == 1)
-        value = saved[18];
-      else if (sp.load >= 0)
-        value = loads[std::size_t(sp.load)];
-      else {
-        const double z = saved[2] + sp.py * saved[3] - sp.px * saved[4];
-        const double vz = saved[8] + sp.py * saved[9] - sp.px * saved[10];
-        const double az = acc(2) + sp.py * acc(3) - sp.px * acc(4);
-        if (sp.point_kind == 2)
-          value = z;
-        else if (sp.point_kind == 3)
-          value = vz;
-        else if (sp.point_kind == 0)
-          value = az;
-        else {
-          // ζ at the point from the station elevations (nearest station), minus the point's z.
-          const auto& st = sections_.stations();
-          std::size_t best = 0;
-          for (std::size_t k = 1; k < st.size(); ++k) {
-            if (std::abs(st[k].x - sp.px) < std::abs(st[best].x - sp.px)) best = k;
-          }
-          double zeta = 0;
-          if (!wave.zeta.empty()) {
-            zeta = r * (modal_detail::sample(wave.zeta[best], j, wave.midpoints) +
-                        sp.py * modal_detail::sample(wave.slope[best], j, wave.midpoints));
-          }
-          value = zeta - z;
-        }
-      }
-      result.series[o].push_back(value);
-    }
-    if (n == steps) break;
-  }
+
   // The loads' memory over the steps run (fewer than steps + 1 after a failure), added to the loads asked
   // for: in the nonlinear model rotated as the rest, F_b += Rᵀ (0, hsf, vsf) and M_b += Rᵀ (tm, vbm, hbm) (the
   // memory has no axial part), which is exactly the rotation of the sum by linearity.
-  double after_run_seconds = 0;
-  if (loads_after_run) {
+  void add_load_memory() {
+    if (!loads_after_run_) return;
     const auto c2 = Clock::now();
-    kd->load_series->convolve(ws.load_inputs, ws.load_memory);
-    const auto& ym = ws.load_memory;
+    kd_->load_series->convolve(ws_.load_inputs, ws_.load_memory);
+    const auto& ym = ws_.load_memory;
     const std::size_t run = ym.empty() ? 0 : ym.front().size();
-    std::vector<double> memory_loads(nl);
+    std::vector<double> memory_loads(nl_);
     for (std::size_t k = 0; k < run; ++k) {
-      for (std::size_t i = 0; i < nl; ++i) memory_loads[i] = ym[i][k];
-      if (!settings.linear) {
-        const double* a = &ws.load_angles[3 * k];
+      for (std::size_t i = 0; i < nl_; ++i) memory_loads[i] = ym[i][k];
+      if (!settings_.linear) {
+        const double* a = &ws_.load_angles[3 * k];
         const Eigen::Matrix3d rt = rotation_matrix(EulerAngles(a[0], a[1], a[2])).transpose();
         for (std::size_t c = 0; c < sections_.cuts().size(); ++c) loads_to_body_axes(rt, 0.0, &memory_loads[5 * c]);
       }
-      for (std::size_t o = 0; o < specs.size(); ++o) {
-        if (specs[o].load >= 0) result.series[o][k] += memory_loads[std::size_t(specs[o].load)];
+      for (std::size_t o = 0; o < specs_.size(); ++o) {
+        if (specs_[o].load >= 0) result_.series[o][k] += memory_loads[std::size_t(specs_[o].load)];
       }
     }
-    after_run_seconds = seconds_since(c2);
+    after_run_seconds_ = seconds_since(c2);
   }
-  timings.synthesis = wave.synthesis_seconds;
-  timings.hydrostatics = double(kTimingStride) * model.hydro_seconds_;
-  // The convolution: the streamed engine's (sampled) and the loads' after the run (measured in full).
-  timings.convolution = double(kTimingStride) * conv_seconds + after_run_seconds;
-  timings.total = wave.synthesis_seconds + seconds_since(start);
-  return result;
+
+  // The result, with the split of the time since `start` in the workspace.
+  SimulationResult finish(Clock::time_point start) {
+    auto& timings = ws_.timings;
+    timings.synthesis = wave_.synthesis_seconds;
+    timings.hydrostatics = double(kTimingStride) * model_.hydro_seconds_;
+    // The convolution: the streamed engine's (sampled) and the loads' after the run (measured in full).
+    timings.convolution = double(kTimingStride) * conv_seconds_ + after_run_seconds_;
+    timings.total = wave_.synthesis_seconds + seconds_since(start);
+    return std::move(result_);
+  }
+
+ private:
+  // The streamed engine carries the six global memory forces only (outputs 0..5), which the dynamics need at
+  // every stage.
+  static constexpr std::size_t kMemoryOutputs = 6;
+  // The split is measured on every 5th step and scaled (odd: the convolution engine does its block work on
+  // steps n ≡ −1 mod 2^k, which an even stride would never sample).
+  static constexpr std::size_t kTimingStride = 5;
+
+  static std::shared_ptr<const KernelData> kernel_data(const ModalSimulator& sim, double dt) {
+    std::lock_guard lock(sim.cache_->mutex);
+    return sim.cache_->kernels.at(dt);
+  }
+
+  void resolve_outputs(std::span<const std::string> outputs) {
+    const auto all = sim_.outputs();
+    names_.assign(outputs.begin(), outputs.end());
+    if (names_.empty()) names_ = sim_.default_outputs();
+    for (const auto& name : names_) specs_.push_back(resolve(all, name));
+    need_loads_ = std::any_of(specs_.begin(), specs_.end(), [](const OutputSpec& s) { return s.load >= 0; });
+    // The loads' memory y_loads[n] = Δt Σ_k Σ_m K_k[m] x_j(k)[n − m], with x[n] the memory input of the saved
+    // state at t_n, is needed at the step times only: the inputs are stored per step and convolved once after
+    // the run (kd->load_series), then added to the loads (rotated to body axes in the nonlinear model). The
+    // direct-sum mode (the benchmark's reference) keeps a DirectConvolution of the loads, evaluated and
+    // committed once per step.
+    loads_after_run_ = need_loads_ && !sim_.options_.direct_sum && kd_->load_series;
+  }
+
+  // The streamed memory engine (with the submergence correction's per-station kernels appended to the
+  // engine's: inputs from kInputs, outputs from kMemoryOutputs on; modal_submergence_force.hpp) and the loads'.
+  void make_memory() {
+    const auto& options = sim_.options_;
+    const auto& memory_kernels = kd_->global;
+    std::vector<kernels::ConvolutionKernel> corrected_kernels;
+    if (options.submergence_correction && !settings_.linear) {
+      submergence_ = std::make_unique<modal_detail::SubmergenceForce>(
+          sections_, sim_.cache_->norms, sim_.speed_, wave_.beta, wave_.zeta, wave_.slope, wave_.half_step,
+          wave_.midpoints, settings_.ramp, options.submergence_unit_factors);
+      model_.set_submergence(submergence_.get());
+      corrected_kernels = memory_kernels;
+      auto extra = submergence_->kernels(*sim_.station_kernels(settings_.dt), kInputs, kMemoryOutputs);
+      std::move(extra.begin(), extra.end(), std::back_inserter(corrected_kernels));
+    }
+    const auto& engine_kernels = submergence_ ? corrected_kernels : memory_kernels;
+    if (!engine_kernels.empty()) {
+      const std::size_t inputs = model_.memory_inputs(), all_outputs = model_.memory_outputs();
+      if (options.direct_sum) {
+        memory_ = MemoryConvolution(kernels::DirectConvolution(inputs, all_outputs, engine_kernels, settings_.dt));
+      } else {
+        memory_ =
+            MemoryConvolution(kernels::PartitionedConvolution(inputs, all_outputs, engine_kernels, settings_.dt));
+      }
+    }
+    if (need_loads_ && options.direct_sum && !kd_->loads.empty()) {
+      load_memory_ = MemoryConvolution(kernels::DirectConvolution(kInputs, nl_, kd_->loads, settings_.dt));
+    }
+    if (loads_after_run_) {
+      ws_.load_inputs.resize(kInputs);
+      for (auto& series : ws_.load_inputs) series.clear();
+      ws_.load_angles.clear();
+    }
+  }
+
+  // Failures end the run with a status: a non-finite state, a coordinate beyond the divergence bound, a roll
+  // beyond the capsize angle.
+  bool failed(double t) {
+    for (std::size_t i = 0; i < 12; ++i) {
+      if (!std::isfinite(state_[i])) {
+        result_.status = RunStatus::non_finite;
+        result_.reason = "non-finite state at t = " + format_value(t) + " s";
+      } else if (i < 6 && std::abs(state_[i]) > sim_.options_.divergence) {
+        result_.status = RunStatus::diverged;
+        result_.reason = "divergence (|" + std::string(dof_names[i]) + "| > " +
+                         format_value(sim_.options_.divergence) + ") at t = " + format_value(t) + " s";
+      }
+      if (result_.status != RunStatus::completed) break;
+    }
+    if (result_.status == RunStatus::completed && std::abs(state_[3]) > settings_.capsize_angle) {
+      result_.status = RunStatus::capsized;
+      result_.reason = "capsize: |roll| = " + format_value(std::abs(state_[3]) * 180.0 / std::numbers::pi) +
+                       " deg > " + format_value(settings_.capsize_angle * 180.0 / std::numbers::pi) +
+                       " deg at t = " + format_value(t) + " s";
+    }
+    return result_.status != RunStatus::completed;
+  }
+
+  // Saves the state of t_n and steps it to t_{n+1} (not after the last step).
+  void advance(std::size_t n, double t) {
+    std::copy(state_.begin(), state_.end(), saved_.begin());
+    model_.timed_ = n % kTimingStride == 0;
+    const auto c0 = model_.timed_ ? Clock::now() : Clock::time_point{};
+    const double before = model_.derivative_seconds_;
+    model_.record_ = true, model_.have_record_ = false;
+    if (n < steps_) stepper_->step(model_, t, state_, memory_, y_);
+    model_.record_ = false;
+    if (model_.timed_) conv_seconds_ += seconds_since(c0) - (model_.derivative_seconds_ - before);
+  }
+
+  // The outputs at t_n from the saved state.
+  void write_outputs(std::size_t n, double t) {
+    Eigen::Matrix<double, 6, 1> acc;
+    if (n == steps_ && memory_.active()) {
+      model_.memory_input(saved_, u_);
+      memory_.evaluate(u_, y_);
+    }
+    if (model_.have_record_) {
+      acc = model_.recorded_acc_;
+    } else {
+      model_.evaluate(t, saved_, y_, acc);
+    }
+    model_.fill_densities(t, saved_, false);
+    model_.have_record_ = false;
+    const auto& d = model_.densities_with(acc);
+    if (submergence_) model_.add_submergence_densities(saved_, y_, acc);
+    const double r = ramp_factor(t, settings_.ramp);
+    const auto j = static_cast<std::size_t>(std::llround(t / wave_.half_step));
+    if (need_loads_) cut_loads_at(d, r, j);
+    for (std::size_t o = 0; o < specs_.size(); ++o) result_.series[o].push_back(output_value(specs_[o], acc, r, j));
+  }
+
+  // The loads at the cuts from the station densities d of the saved state (ramp r, wave sample j).
+  void cut_loads_at(const std::vector<Density<double>>& d, double r, std::size_t j) {
+    if (load_memory_.active()) {
+      const auto c1 = model_.timed_ ? Clock::now() : Clock::time_point{};
+      model_.memory_input(saved_, u_);
+      load_memory_.evaluate(u_, y_loads_);
+      load_memory_.commit(u_);
+      if (model_.timed_) conv_seconds_ += seconds_since(c1);
+    } else if (loads_after_run_) {  // y_loads stays 0 here; the memory part is added after the run
+      model_.memory_input(saved_, u_);
+      for (std::size_t input : kd_->load_series->used_inputs()) ws_.load_inputs[input].push_back(u_[input]);
+      if (!settings_.linear) {
+        ws_.load_angles.insert(ws_.load_angles.end(), saved_.begin() + kPosition + 3, saved_.begin() + kPosition + 6);
+      }
+    }
+    for (std::size_t c = 0; c < sections_.cuts().size(); ++c) {
+      const auto l = modal_detail::cut_loads(sections_, c, d, sim_.speed_);
+      for (std::size_t q = 0; q < 5; ++q) {
+        const std::size_t i = 5 * c + q;
+        loads_[i] = l[q] + y_loads_[i] + r * modal_detail::sample(wave_.loads[i], j, wave_.midpoints);
+      }
+    }
+    if (settings_.linear) return;
+    // Nonlinear model: the loads in body axes, F_b = Rᵀ F and M_b = Rᵀ M of the force and moment vectors
+    // (vsf, hsf, tm, vbm, hbm) = (F_z, F_y, M_x, M_y, M_z); the axial force F_x (inertia minus the station
+    // surge densities forward of the cut) enters only through pitch and yaw.
+    const Eigen::Matrix3d rt = rotation_matrix(EulerAngles(saved_[3], saved_[4], saved_[5])).transpose();
+    for (std::size_t c = 0; c < sections_.cuts().size(); ++c) {
+      double axial = 0;
+      for (std::size_t k = 0; k < d.size(); ++k) {
+        axial += sections_.cut_integral()[c][k] * (d[k][density::inertia_surge] - d[k][density::surge]);
+      }
+      loads_to_body_axes(rt, axial, &loads_[5 * c]);
+    }
+    // The still-water part (calm water at rest) is subtracted: it is reported by still_water_loads().
+    for (std::size_t i = 0; i < nl_; ++i) loads_[i] -= sim_.still_water_[i];
+  }
+
+  // One output at the saved state (acceleration acc, ramp r, wave sample j).
+  [[nodiscard]] double output_value(const OutputSpec& sp, const Eigen::Matrix<double, 6, 1>& acc, double r,
+                                    std::size_t j) const {
+    if (sp.dof >= 0) return saved_[kPosition + std::size_t(sp.dof)];
+    if (sp.energy == EnergyKind::kinetic_energy) return model_.kinetic_energy(saved_);
+    if (sp.energy == EnergyKind::nonconservative_work) return saved_[kWork];
+    if (sp.load >= 0) return loads_[std::size_t(sp.load)];
+    const double z = saved_[2] + sp.py * saved_[3] - sp.px * saved_[4];
+    const double vz = saved_[kVelocity + 2] + sp.py * saved_[kVelocity + 3] - sp.px * saved_[kVelocity + 4];
+    const double az = acc(2) + sp.py * acc(3) - sp.px * acc(4);
+    if (sp.point == PointKind::motion_z) return z;
+    if (sp.point == PointKind::vel_z) return vz;
+    if (sp.point == PointKind::acc_z) return az;
+    // relmot: ζ at the point from the station elevations (nearest station), minus the point's z.
+    const auto& st = sections_.stations();
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < st.size(); ++k) {
+      if (std::abs(st[k].x - sp.px) < std::abs(st[best].x - sp.px)) best = k;
+    }
+    double zeta = 0;
+    if (!wave_.zeta.empty()) {
+      zeta = r * (modal_detail::sample(wave_.zeta[best], j, wave_.midpoints) +
+                  sp.py * modal_detail::sample(wave_.slope[best], j, wave_.midpoints));
+    }
+    return zeta - z;
+  }
+
+  const ModalSimulator& sim_;
+  const ModalSections& sections_;
+  const Wave& wave_;
+  const RunSettings& settings_;
+  ModalWorkspace& ws_;
+  std::shared_ptr<const KernelData> kd_;
+  std::size_t nl_;  // 5 loads per cut
+  ModalDynamics model_;
+  std::vector<std::string> names_;
+  std::vector<OutputSpec> specs_;
+  bool need_loads_ = false, loads_after_run_ = false;
+  std::unique_ptr<modal_detail::SubmergenceForce> submergence_;
+  MemoryConvolution memory_, load_memory_;
+  std::unique_ptr<Stepper> stepper_;
+  SimulationResult result_;
+  std::size_t steps_ = 0;
+  std::vector<double> state_, y_, u_, saved_, loads_, y_loads_;
+  double conv_seconds_ = 0, after_run_seconds_ = 0;
+};
+
+SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& settings,
+                                           std::span<const std::string> outputs, SimulatorWorkspace& workspace) const {
+  const auto start = Clock::now();
+  Integration integration(*this, wave, settings, outputs, workspace);
+  integration.run_steps();
+  integration.add_load_memory();
+  return integration.finish(start);
 }
 
 std::array<double, 6> ModalSimulator::restoring_load(const std::array<double, 6>& pose, double amplitude, double omega,
@@ -1324,7 +1447,7 @@ std::array<double, 6> ModalSimulator::restoring_load(const std::array<double, 6>
     if (st[k].solver < 0) continue;
     // The dynamic FK part of the nonlinear model's wave force (wave_transfer without the diffraction).
     const Vector3cd fk = dynamic_froude_krylov(cache_->clip_rates[k], w);
-    d[k][5] = fk(0), d[k][6] = fk(1), d[k][7] = fk(2), d[k][8] = w.surge_moment, d[k][12] = w.surge;
+    d[k][density::sway] = fk(0), d[k][density::heave] = fk(1), d[k][density::roll] = fk(2), d[k][density::pitch] = w.surge_moment, d[k][density::surge] = w.surge;
   }
   // The model's own force routine at t = 0 with the wave frozen (ramp 0: fully on).
   const ModalDynamics model(sections_, speed_, false, cache_->polygons, global, zeta, slope, 1.0, false, 0.0, 6);

@@ -266,6 +266,8 @@ class ModalSimulator final : public Simulator {
  private:
   struct Wave;
   struct Cache;
+  class WaveSynthesis;  // run(): the wave series of a realization
+  class Integration;    // integrate(): the steps and the outputs
   SimulationResult integrate(const Wave& wave, const RunSettings& settings, std::span<const std::string> outputs,
                              SimulatorWorkspace& workspace) const;
   ModalSections sections_;
