@@ -28,7 +28,10 @@ void chebyshev(std::size_t n, F f, T* out) {
 // Σ_m Σ_n c_mn T_m(ẑ) T_n(ŷ) at earth (y, z); tz, ty: scratch of n_z and n_y values.
 double evaluate(const PressureBox& box, const double* c, double y, double z, double* tz, double* ty) {
   const double zc = 0.5 * (box.z_lo + box.z_hi), zh = 0.5 * (box.z_hi - box.z_lo);
-  const double sz = (z - zc) / zh, sy = y / box.y_half;
+  // A point outside the box takes the value at the nearest box face: above the calm water level by the
+  // definition of the pressure there (hydrostatic extrapolation, modal_fk_instantaneous.hpp), elsewhere (a sway
+  // drift beyond the box margin) because the polynomials grow without bound outside [−1, 1].
+  const double sz = std::clamp((z - zc) / zh, -1.0, 1.0), sy = std::clamp(y / box.y_half, -1.0, 1.0);
   tz[0] = 1.0, ty[0] = 1.0;
   if (box.nz > 1) tz[1] = sz;
   if (box.ny > 1) ty[1] = sy;
@@ -58,15 +61,9 @@ PressureBox make_box(const std::vector<modal_detail::ClipPolygon>& polygons,
   const double margin = 2.0 + 0.025 * length;
   PressureBox box;
   box.y_half = widest + margin;
-  double crest = 0;
-  for (std::size_t k = 0; k < zeta.size(); ++k) {
-    for (std::size_t j = 0; j < zeta[k].size(); ++j) {
-      const double s = k < slope.size() && j < slope[k].size() ? std::abs(slope[k][j]) : 0.0;
-      crest = std::max(crest, std::abs(zeta[k][j]) + s * box.y_half);
-    }
-  }
+  (void)zeta, (void)slope;
   box.z_lo = -(deepest + margin);
-  box.z_hi = crest + 0.25;
+  box.z_hi = 0.0;  // above the calm water level the pressure is held at its value there (file comment)
   box.nz = std::max<std::size_t>(nz, 1);
   box.ny = lateral ? std::max<std::size_t>(ny, 1) : 1;
   return box;

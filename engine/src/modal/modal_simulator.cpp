@@ -1447,14 +1447,28 @@ std::array<double, 6> ModalSimulator::restoring_load(const std::array<double, 6>
     if (st[k].solver < 0) continue;
     // The dynamic FK part of the nonlinear model's wave force (wave_transfer without the diffraction).
     const Vector3cd fk = dynamic_froude_krylov(cache_->clip_rates[k], w);
-    d[k][density::sway] = fk(0), d[k][density::heave] = fk(1), d[k][density::roll] = fk(2), d[k][density::pitch] = w.surge_moment, d[k][density::surge] = w.surge;
+    d[k][density::sway] = fk(0), d[k][density::heave] = fk(1), d[k][density::roll] = fk(2);
+    d[k][density::pitch] = w.surge_moment, d[k][density::surge] = w.surge;
   }
   // The model's own force routine at t = 0 with the wave frozen (ramp 0: fully on).
-  const ModalDynamics model(sections_, speed_, false, cache_->polygons, global, zeta, slope, 1.0, false, 0.0, 6);
+  ModalDynamics model(sections_, speed_, false, cache_->polygons, global, zeta, slope, 1.0, false, 0.0, 6);
+  // fk_instantaneous: the dynamic pressure on the instantaneous contour instead (one sample per coefficient).
+  const bool on_contour = dynamic_fk && amplitude != 0.0 && options_.fk_instantaneous;
+  modal_fk::PressureSeries pressure;
+  if (on_contour) {
+    const double rho_g = sections_.strip().rho() * sections_.strip().g(), k = omega * omega / sections_.strip().g();
+    const auto box = modal_fk::make_box(cache_->polygons, zeta, slope, sections_.vessel().hull.length,
+                                        options_.fk_depth_nodes, options_.fk_lateral_nodes, std::sin(heading) != 0.0);
+    pressure = modal_fk::synthesise(
+        box, rho_g, n, 1, 1.0, false,
+        [&](std::size_t, std::size_t s, std::span<Complex> h) { modal_fk::transfer(box, k, heading, st[s].x, rho_g, h); },
+        [&](const std::vector<Complex>& coefficient) { return std::vector<double>{std::real(a * coefficient[0])}; });
+    model.set_fk(&pressure);
+  }
   const Eigen::Matrix<double, 6, 1> eta = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(pose.data());
   Eigen::Matrix<double, 6, 1> f =
       model.hydrostatic_sum(1.0, 0, eta, rotation_matrix(EulerAngles(eta(3), eta(4), eta(5))));
-  if (dynamic_fk && amplitude != 0.0) {
+  if (dynamic_fk && amplitude != 0.0 && !on_contour) {
     const auto extra = modal_detail::global_force(st, d, speed_);
     for (std::size_t i = 0; i < 6; ++i) f(Eigen::Index(i)) += std::real(a * extra[i]);
   }

@@ -251,7 +251,9 @@ class ModalSimulator final : public Simulator {
   /// (amplitude 0) or under a regular wave frozen at t = 0 with elevation Re{A e^{iε} e^{−ikx cos β}} at the
   /// stations (amplitude A [m], frequency ω [rad/s], heading β [rad], phase ε [rad]; ε = 0 puts a crest at
   /// midship); `dynamic_fk` adds the dynamic Froude–Krylov force on the mean contour at that instant (the linear
-  /// part run() synthesises with the wave). Earth-axes force [N] and moment about the body origin [N·m].
+  /// part run() synthesises with the wave; with ModalSimulatorOptions::fk_instantaneous, the dynamic pressure
+  /// integrated over the instantaneous wetted contour as run() does). Earth-axes force [N] and moment about the
+  /// body origin [N·m].
   [[nodiscard]] std::array<double, 6> restoring_load(const std::array<double, 6>& pose, double amplitude = 0.0,
                                                      double omega = 0.0, double heading = 0.0, double phase = 0.0,
                                                      bool dynamic_fk = false) const;
