@@ -285,9 +285,15 @@ void run_modal(const SimulateArgs& args, Context& ctx) {
     }
     if (!still.empty()) ctx.log.info("simulate: still-water loads (subtracted from the columns): " + still);
   }
-  if (result.status != engine::RunStatus::completed) {
+  // A capsize is a result (a warning); a numerical divergence is a failure of the computation (exit 3), after
+  // the rows up to it are written.
+  if (result.status == engine::RunStatus::capsized) {
     ctx.log.warning("simulate: realization failed (" + std::string(engine::to_string(result.status)) +
                     "): " + result.reason + "; replay: " + args.command_line);
+  } else if (result.status != engine::RunStatus::completed) {
+    ctx.out.flush();
+    throw NumericalError(std::string("simulate: ") + engine::to_string(result.status) + ": " +
+                                  result.reason + "; replay: " + args.command_line);
   }
 }
 
@@ -328,9 +334,10 @@ void run_simulate(const SimulateArgs& args, Context& ctx) {
   std::vector<double> initial(model.state_size(), 0.0);
   const auto result = engine::run_cummins(model, settings, initial);
   write_csv(ctx, columns(args, body, result), result);
-  if (result.status != engine::RunStatus::completed) {
-    ctx.log.warning("simulate: realization failed: " + result.reason + "; replay: " + args.command_line);
-    return;
+  if (result.status != engine::RunStatus::completed) {  // only numerical failures: the Cummins model has no capsize
+    ctx.out.flush();
+    throw NumericalError(std::string("simulate: ") + engine::to_string(result.status) + ": " +
+                                  result.reason + "; replay: " + args.command_line);
   }
   log_statistics(ctx, body, result, settings.transient);
 }

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <numbers>
@@ -732,6 +733,49 @@ ModalSimulator::ModalSimulator(ModalSections sections, double speed, const Modal
   if (options_.initial.size() != 12) options_.initial.assign(12, 0.0);
   if (options_.submergence_correction) cache_->norms = modal_detail::station_shape_norms(vessel);
   for (const auto& [name, value] : still_water_loads()) still_water_.push_back(value);
+  stability_from_gz_curve();
+}
+
+void ModalSimulator::stability_from_gz_curve() {
+  const auto& vessel = sections_.vessel();
+  std::vector<double> heel;
+  for (int d = 0; d <= 90; ++d) heel.push_back(double(d) * std::numbers::pi / 180.0);
+  std::vector<GzPoint> curve;
+  try {
+    curve = gz_curve(vessel.hull, vessel.mass.kg, heel);
+  } catch (const NumericalError&) {
+    vanishing_angle_ = std::numeric_limits<double>::quiet_NaN(), capsize_energy_ = 0, energy_scale_ = 0;
+    return;
+  }
+  // The vanishing angle: the first zero crossing of GZ from positive to non-positive above the heel of its
+  // largest value (linear interpolation between the 1° points); the energy: the positive area up to it.
+  std::size_t top = 0;
+  for (std::size_t i = 1; i < curve.size(); ++i) {
+    if (curve[i].gz > curve[top].gz) top = i;
+  }
+  const double weight = vessel.mass.mass * sections_.strip().g();
+  energy_scale_ = 0;
+  for (std::size_t i = 1; i < curve.size(); ++i) {
+    energy_scale_ += weight * 0.5 * (std::abs(curve[i - 1].gz) + std::abs(curve[i].gz)) * (heel[i] - heel[i - 1]);
+  }
+  if (!(curve[top].gz > 0.0)) {
+    vanishing_angle_ = 0.0, capsize_energy_ = 0.0;
+    return;
+  }
+  vanishing_angle_ = heel.back();
+  for (std::size_t i = top + 1; i < curve.size(); ++i) {
+    if (curve[i].gz <= 0.0) {
+      const double g0 = curve[i - 1].gz, g1 = curve[i].gz;
+      vanishing_angle_ = heel[i - 1] + (heel[i] - heel[i - 1]) * g0 / (g0 - g1);
+      break;
+    }
+  }
+  capsize_energy_ = 0;
+  for (std::size_t i = 1; i < curve.size() && heel[i - 1] < vanishing_angle_; ++i) {
+    const double h1 = std::min(heel[i], vanishing_angle_);
+    const double g1 = heel[i] <= vanishing_angle_ ? curve[i].gz : 0.0;
+    capsize_energy_ += weight * 0.5 * (std::max(curve[i - 1].gz, 0.0) + std::max(g1, 0.0)) * (h1 - heel[i - 1]);
+  }
 }
 
 std::vector<std::string> ModalSimulator::outputs() const {
@@ -1171,6 +1215,8 @@ class ModalSimulator::Integration {
     std::copy(sim.options_.initial.begin(), sim.options_.initial.end(), state_.begin());
     y_.assign(model_.memory_outputs(), 0.0), u_.assign(model_.memory_inputs(), 0.0), saved_.resize(state_.size());
     loads_.assign(nl_, 0.0), y_loads_.assign(nl_, 0.0);
+    std::copy(state_.begin() + kPosition, state_.begin() + kPosition + 6, last_.begin());
+    roll_inertia_ = (sections_.mass() + sections_.added_mass_infinite())(3, 3);
   }
 
   // The steps t_n = n dt, n = 0 … steps, until the end or a failure.
@@ -1282,8 +1328,17 @@ class ModalSimulator::Integration {
     }
   }
 
-  // Failures end the run with a status: a non-finite state, a coordinate beyond the divergence bound, a roll
-  // beyond the capsize angle.
+  // Failures end the run with a status (docs/time_domain.md "Capsize or numerical divergence"). Numerical
+  // divergence (RunStatus::non_finite, diverged): a non-finite state, a coordinate beyond the divergence bound,
+  // growth at the step frequency (kStepGrowthSteps successive steps whose increments alternate in sign and grow,
+  // above kStepGrowthFloor: a motion of frequency ω sampled at ω dt < π cannot do that), or a roll energy
+  // ½ I₄₄ φ̇² beyond kEnergyBound times m g ∫|GZ| dφ over 0…90° of the GZ curve. Capsize: |roll| through the angle of
+  // vanishing stability of the vessel's GZ curve (or the capsize angle of the settings, if smaller) with none of
+  // those signs.
+  static constexpr std::size_t kStepGrowthSteps = 4;
+  static constexpr double kStepGrowthFloor = 1e-3;  // [m, rad] per step
+  static constexpr double kEnergyBound = 100.0;
+
   bool failed(double t) {
     for (std::size_t i = 0; i < 12; ++i) {
       if (!std::isfinite(state_[i])) {
@@ -1291,18 +1346,59 @@ class ModalSimulator::Integration {
         result_.reason = "non-finite state at t = " + format_value(t) + " s";
       } else if (i < 6 && std::abs(state_[i]) > sim_.options_.divergence) {
         result_.status = RunStatus::diverged;
-        result_.reason = "divergence (|" + std::string(dof_names[i]) + "| > " +
-                         format_value(sim_.options_.divergence) + ") at t = " + format_value(t) + " s";
+        result_.reason = "|" + std::string(dof_names[i]) + "| > " + format_value(sim_.options_.divergence) +
+                         " at t = " + format_value(t) + " s";
       }
       if (result_.status != RunStatus::completed) break;
     }
-    if (result_.status == RunStatus::completed && std::abs(state_[3]) > settings_.capsize_angle) {
-      result_.status = RunStatus::capsized;
-      result_.reason = "capsize: |roll| = " + format_value(std::abs(state_[3]) * 180.0 / std::numbers::pi) +
-                       " deg > " + format_value(settings_.capsize_angle * 180.0 / std::numbers::pi) +
-                       " deg at t = " + format_value(t) + " s";
-    }
+    if (result_.status == RunStatus::completed) step_frequency_growth(t);
+    if (result_.status == RunStatus::completed) roll_energy_bound(t);
+    if (result_.status == RunStatus::completed) capsize(t);
     return result_.status != RunStatus::completed;
+  }
+
+  void step_frequency_growth(double t) {
+    for (std::size_t i = 0; i < 6; ++i) {
+      const double increment = state_[kPosition + i] - last_[i];
+      const bool grows = increment * increment_[i] < 0.0 && std::abs(increment) > std::abs(increment_[i]) &&
+                         std::abs(increment) > kStepGrowthFloor;
+      alternations_[i] = grows ? alternations_[i] + 1 : 0;
+      last_[i] = state_[kPosition + i], increment_[i] = increment;
+      if (alternations_[i] >= kStepGrowthSteps) {
+        result_.status = RunStatus::diverged;
+        result_.reason = std::string(dof_names[i]) + " grows at the step frequency (increments " +
+                         format_value(increment) + " after alternating signs over " +
+                         std::to_string(kStepGrowthSteps) + " steps; reduce --dt) at t = " + format_value(t) + " s";
+        return;
+      }
+    }
+  }
+
+  [[nodiscard]] double roll_energy() const {
+    const double rate = state_[kVelocity + 3];
+    return 0.5 * roll_inertia_ * rate * rate;
+  }
+
+  void roll_energy_bound(double t) {
+    if (!(sim_.energy_scale_ > 0.0) || roll_energy() <= kEnergyBound * sim_.energy_scale_) return;
+    result_.status = RunStatus::diverged;
+    result_.reason = "roll energy " + format_value(roll_energy()) + " J beyond " + format_value(kEnergyBound) +
+                     " times m g ∫|GZ| dφ to 90° of the GZ curve (" + format_value(sim_.energy_scale_) +
+                     " J) at t = " + format_value(t) + " s";
+  }
+
+  void capsize(double t) {
+    const double vanishing = sim_.vanishing_angle_;
+    const bool gz = std::isfinite(vanishing) && vanishing < settings_.capsize_angle;
+    const double limit = gz ? vanishing : settings_.capsize_angle;
+    if (std::abs(state_[kPosition + 3]) <= limit) return;
+    const double deg = 180.0 / std::numbers::pi;
+    result_.status = RunStatus::capsized;
+    result_.reason = "|roll| = " + format_value(std::abs(state_[kPosition + 3]) * deg) + " deg passed " +
+                     (gz ? "the angle of vanishing stability of the GZ curve, " : "the capsize angle ") +
+                     format_value(limit * deg) + " deg, at t = " + format_value(t) + " s; roll energy " +
+                     format_value(roll_energy()) + " J (dynamic stability to the vanishing angle " +
+                     format_value(sim_.capsize_energy_) + " J)";
   }
 
   // Saves the state of t_n and steps it to t_{n+1} (not after the last step).
@@ -1422,6 +1518,10 @@ class ModalSimulator::Integration {
   std::size_t steps_ = 0;
   std::vector<double> state_, y_, u_, saved_, loads_, y_loads_;
   double conv_seconds_ = 0, after_run_seconds_ = 0;
+  // The divergence check: η at the last step, its last increment, the count of alternating growing increments.
+  std::array<double, 6> last_{}, increment_{};
+  std::array<std::size_t, 6> alternations_{};
+  double roll_inertia_ = 0;  // I₄₄ + a₄₄(∞) [kg·m²]
 };
 
 SimulationResult ModalSimulator::integrate(const Wave& wave, const RunSettings& settings,

@@ -8,11 +8,11 @@ const char* to_string(RunStatus status) {
     case RunStatus::completed:
       return "completed";
     case RunStatus::non_finite:
-      return "non_finite";
+      return "numerical divergence";
     case RunStatus::diverged:
-      return "diverged";
+      return "numerical divergence";
     case RunStatus::capsized:
-      return "capsized";
+      return "capsize";
   }
   return "unknown";
 }

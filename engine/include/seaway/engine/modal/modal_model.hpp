@@ -240,6 +240,8 @@ class ModalSimulator final : public Simulator {
   [[nodiscard]] SimulationResult run_regular(double amplitude, double omega, double heading,
                                              const RunSettings& settings, std::span<const std::string> outputs,
                                              SimulatorWorkspace& workspace) const;
+  /// The angle of vanishing stability of the vessel's GZ curve [rad] (see the member).
+  [[nodiscard]] double vanishing_angle() const { return vanishing_angle_; }
   /// Still-water sectional loads at the cuts (the part subtracted from the reported loads), by output name.
   [[nodiscard]] std::vector<std::pair<std::string, double>> still_water_loads() const;
   /// Timings of the last run with `workspace`.
@@ -272,11 +274,17 @@ class ModalSimulator final : public Simulator {
   class Integration;    // integrate(): the steps and the outputs
   SimulationResult integrate(const Wave& wave, const RunSettings& settings, std::span<const std::string> outputs,
                              SimulatorWorkspace& workspace) const;
+  void stability_from_gz_curve();
   ModalSections sections_;
   double speed_;
   ModalSimulatorOptions options_;
   std::shared_ptr<Cache> cache_;     // memory kernels per dt, built on first use (thread-safe)
   std::vector<double> still_water_;  // still-water loads per load output
+  // From the vessel's GZ curve (vessel/hydrostatics.hpp, fixed trim, 1° steps to 90°): the angle of vanishing
+  // stability [rad] (0 if GZ ≤ 0 at every angle, π/2 if it does not vanish by then, NaN if the curve cannot
+  // be computed) and the dynamic stability to it, m g ∫ GZ⁺ dφ [J] (capsize vs divergence, integrate()).
+  // energy_scale_ = m g ∫ |GZ| dφ over 0…90° [J] bounds the roll energy of a physical motion.
+  double vanishing_angle_ = 0, capsize_energy_ = 0, energy_scale_ = 0;
 };
 
 /// The factory campaigns use.
