@@ -167,7 +167,7 @@ TEST(ModalFkInstantaneous, HeldStationLoadEqualsBruteForceContourIntegration) {
   // A station held at a pose (sway, heave, roll; no pitch or yaw, so the clipped buoyancy ρ g A acting vertically
   // at the clipped centroid is exactly the closed-region part of the hydrostatic pressure, by the divergence
   // theorem) in a regular oblique wave. The option's load f plus that buoyancy must equal the total incident
-  // pressure −ρ g Z + ρ g a e^{kZ} cos(ωt − k(x cos β + Y sin β)) integrated over the wet contour below the model's
+  // pressure −ρ g Z + ρ g a e^{k min(Z, 0)} cos(ωt − k(x cos β + Y sin β)) integrated over the wet contour below the model's
   // local surface line (ζ + y ∂ζ/∂y at the station): a brute-force midpoint rule with 2000 points per edge here.
   const auto vessel = test::merchant_vessel();
   const auto polys = polygons_of(vessel);
@@ -210,8 +210,10 @@ TEST(ModalFkInstantaneous, HeldStationLoadEqualsBruteForceContourIntegration) {
             if (normal.dot(s) > level) continue;  // dry
             const Eigen::Vector3d rel = rot * Eigen::Vector3d(x, s.x(), s.y());
             const double y = eta(1) + rel.y(), z = eta(2) + rel.z();
-            const double pressure =
-                -rho * g * z + rho * g * a * std::exp(k * z) * std::cos(theta - k * y * std::sin(beta));
+            // Above the calm water level the dynamic pressure is held at its value there (hydrostatic
+            // extrapolation, docs/time_domain.md "Froude–Krylov on the instantaneous contour").
+            const double pressure = -rho * g * z + rho * g * a * std::exp(k * std::min(z, 0.0)) *
+                                                       std::cos(theta - k * y * std::sin(beta));
             const Eigen::Vector3d df = -pressure / sub * (rot * Eigen::Vector3d(0.0, e.y(), -e.x()));
             force += df, moment += rel.cross(df);
           }
@@ -376,6 +378,53 @@ TEST(ModalFkInstantaneous, IrregularRunsAreBitwiseReproducible) {
   const engine::ModalSimulator def(vessel, 4.0, {});
   auto w3 = def.make_workspace();
   EXPECT_NE(def.run(sea, settings, outputs, *w3).series, first.series);
+}
+
+TEST(ModalFkInstantaneous, EarlyMotionDoesNotDependOnTheDuration) {
+  // Causality: the motion up to t = 25 s cannot depend on how long the run goes on. The incident-pressure box
+  // used to reach up to the highest crest of the whole series, so a longer run put the box top higher, where
+  // e^{kZ} of the short-wave components is exponentially large and the Chebyshev interpolant's error, spread over
+  // the box, swamped the pressure at the waterline (Hs 4 m: yaw 0.19° at t = 3 s with 200 s against 0.02° with
+  // 25 s, a run that "capsized" at 5.1 s with 1200 s). With the box ending at the calm water level and the
+  // pressure held above it, the two runs agree to round-off; the same early motion, well inside the ramp, is also
+  // close to the default model's (first order: the ramp holds the wave at ≤ 40 % until 8 s).
+  const auto vessel = test::merchant_vessel();
+  engine::ModalSimulatorOptions on;
+  on.fk_instantaneous = true;
+  const engine::ModalSimulator sim(vessel, 7.72, on), def(vessel, 7.72, {});
+  spectra::DiscretisationSettings discretisation;
+  discretisation.repeat_period = 1200.0;
+  engine::SeaCase sea;
+  const spectra::Jonswap spectrum(4.0, 8.0, 3.3, spectra::JonswapNormalisation::dnv);
+  sea.realization =
+      spectra::draw_realization(spectrum, spectra::LongCrested(), discretisation, kernels::RealizationRng(5, 0, 0));
+  sea.heading = 135.0 * pi / 180.0;
+  sea.repeat_period = discretisation.repeat_period;
+  engine::RunSettings settings;
+  settings.dt = 0.05;
+  settings.ramp = 20.0;
+  const std::vector<std::string> outputs{"roll", "yaw"};
+  auto ws = sim.make_workspace();
+  settings.duration = 25.0;
+  const auto short_run = sim.run(sea, settings, outputs, *ws);
+  settings.duration = 150.0;
+  const auto long_run = sim.run(sea, settings, outputs, *ws);
+  settings.duration = 25.0;
+  const auto reference = def.run(sea, settings, outputs, *ws);
+  ASSERT_EQ(short_run.status, engine::RunStatus::completed) << short_run.reason;
+  ASSERT_GE(long_run.series[0].size(), short_run.series[0].size());
+  for (std::size_t o = 0; o < outputs.size(); ++o) {
+    double diff = 0, rms = 0, early = 0, early_ref = 0;
+    for (std::size_t j = 0; j < short_run.series[o].size(); ++j) {
+      const double a = short_run.series[o][j], b = long_run.series[o][j];
+      diff = std::max(diff, std::abs(a - b)), rms += a * a;
+      if (double(j) * settings.dt <= 8.0) early = std::max(early, std::abs(a - reference.series[o][j]));
+      if (double(j) * settings.dt <= 8.0) early_ref = std::max(early_ref, std::abs(reference.series[o][j]));
+    }
+    rms = std::sqrt(rms / double(short_run.series[o].size()));
+    EXPECT_LT(diff, 1e-6 * rms) << outputs[o];
+    EXPECT_LT(early, 0.5 * early_ref) << outputs[o];
+  }
 }
 
 }  // namespace

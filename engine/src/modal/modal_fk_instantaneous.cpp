@@ -145,7 +145,16 @@ StationFk station_load(const PressureSeries& p, std::size_t k, const modal_detai
     const Eigen::Vector2d b = d[w] > 0.0 ? Eigen::Vector2d(pts[v] + d[v] / (d[v] - d[w]) * (pts[w] - pts[v])) : pts[w];
     if (a == b) continue;
     wet.emplace_back(a, b);
-    if (any) piece(a, b, dynamic);
+    if (!any) continue;
+    // The dynamic pressure has a kink at the calm water level (held constant above it): a piece across Z = 0
+    // is split there, so that the Gauss–Legendre rule integrates smooth pressures only.
+    const double za = eta(2) + place(a).z(), zb = eta(2) + place(b).z();
+    if ((za < 0.0 && zb > 0.0) || (za > 0.0 && zb < 0.0)) {
+      const Eigen::Vector2d m = a + za / (za - zb) * (b - a);
+      piece(a, m, dynamic), piece(m, b, dynamic);
+    } else {
+      piece(a, b, dynamic);
+    }
   }
   // The chords closing the wet pieces (from each piece's end to the next piece's start), with ρ g Z.
   for (std::size_t q = 0; q < wet.size(); ++q) {
