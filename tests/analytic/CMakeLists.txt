@@ -47,3 +47,4 @@ seaway_add_test(test_modal_weak_nonlinear LABEL analytic SOURCES test_modal_weak
 seaway_add_test(test_modal_loads_after_run LABEL analytic SOURCES test_modal_loads_after_run.cpp LIBS seaway::engine)
 seaway_add_test(test_modal_capsize_divergence LABEL analytic SOURCES test_modal_capsize_divergence.cpp LIBS seaway::engine)
 seaway_add_test(test_modal_second_order LABEL analytic SOURCES test_modal_second_order.cpp LIBS seaway::engine)
+seaway_add_test(test_modal_roll_limits LABEL slow SOURCES test_modal_roll_limits.cpp LIBS seaway::engine)
