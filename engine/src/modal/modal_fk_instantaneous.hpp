@@ -24,7 +24,8 @@
 //
 // whose second term is the part of −∫_contour (−ρ g Z) n dl that the clipped buoyancy ρ g A (the divergence
 // theorem over the closed wet region) does not carry; together the clipped hydrostatics and f are the total
-// incident pressure −ρ g Z + p_d integrated over the instantaneous wet contour. Gauss–Legendre 2-point rule per
+// incident pressure −ρ g Z + p_d integrated over the instantaneous wet contour (p_d above the calm water level held
+// at its value there, see make_box). Gauss–Legendre 2-point rule per
 // piece. In the linear limit f reduces to the dynamic part on the mean contour, −ρ g ∫ ζ (e^{kz} − 1) n dl (the
 // synthesised transfer-function part the option replaces).
 
@@ -50,9 +51,10 @@ struct PressureBox {
 
 /// The box for a model: Z from below the deepest mean-wet vertex of the sections (its distance from the
 /// waterline centre, reached at some attitude) by the margin 2 m + 0.025 L (heave and the pitch travel of the
-/// ends, hull length L [m]) up to the highest local surface line any station sees, max_t |ζ_k| + |∂ζ/∂y| y_half
-/// (wet points lie below it); Y ± (the widest half-breadth of the closed sections + the margin). `lateral` false
-/// gives n_y = 1. Points outside the box are extrapolated by the same polynomials.
+/// ends, hull length L [m]) up to the calm water level Z = 0: above it the dynamic pressure is held at its value
+/// there (hydrostatic extrapolation, p_d(Y, Z > 0) = p_d(Y, 0)); Y ± (the widest half-breadth of the closed
+/// sections + the margin). Points outside the box take the value on its nearest face. `lateral` false gives
+/// n_y = 1. (`zeta` and `slope`, the station series, are not needed for this box.)
 [[nodiscard]] PressureBox make_box(const std::vector<modal_detail::ClipPolygon>& polygons,
                                    const std::vector<std::vector<double>>& zeta,
                                    const std::vector<std::vector<double>>& slope, double length, std::size_t nz,
