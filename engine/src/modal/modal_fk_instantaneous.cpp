@@ -28,7 +28,10 @@ void chebyshev(std::size_t n, F f, T* out) {
 // Σ_m Σ_n c_mn T_m(ẑ) T_n(ŷ) at earth (y, z); tz, ty: scratch of n_z and n_y values.
 double evaluate(const PressureBox& box, const double* c, double y, double z, double* tz, double* ty) {
   const double zc = 0.5 * (box.z_lo + box.z_hi), zh = 0.5 * (box.z_hi - box.z_lo);
-  const double sz = (z - zc) / zh, sy = y / box.y_half;
+  // A point outside the box takes the value at the nearest box face: above the calm water level by the
+  // definition of the pressure there (hydrostatic extrapolation, modal_fk_instantaneous.hpp), elsewhere (a sway
+  // drift beyond the box margin) because the polynomials grow without bound outside [−1, 1].
+  const double sz = std::clamp((z - zc) / zh, -1.0, 1.0), sy = std::clamp(y / box.y_half, -1.0, 1.0);
   tz[0] = 1.0, ty[0] = 1.0;
   if (box.nz > 1) tz[1] = sz;
   if (box.ny > 1) ty[1] = sy;
@@ -58,15 +61,9 @@ PressureBox make_box(const std::vector<modal_detail::ClipPolygon>& polygons,
   const double margin = 2.0 + 0.025 * length;
   PressureBox box;
   box.y_half = widest + margin;
-  double crest = 0;
-  for (std::size_t k = 0; k < zeta.size(); ++k) {
-    for (std::size_t j = 0; j < zeta[k].size(); ++j) {
-      const double s = k < slope.size() && j < slope[k].size() ? std::abs(slope[k][j]) : 0.0;
-      crest = std::max(crest, std::abs(zeta[k][j]) + s * box.y_half);
-    }
-  }
+  (void)zeta, (void)slope;
   box.z_lo = -(deepest + margin);
-  box.z_hi = crest + 0.25;
+  box.z_hi = 0.0;  // above the calm water level the pressure is held at its value there (file comment)
   box.nz = std::max<std::size_t>(nz, 1);
   box.ny = lateral ? std::max<std::size_t>(ny, 1) : 1;
   return box;
@@ -148,7 +145,16 @@ StationFk station_load(const PressureSeries& p, std::size_t k, const modal_detai
     const Eigen::Vector2d b = d[w] > 0.0 ? Eigen::Vector2d(pts[v] + d[v] / (d[v] - d[w]) * (pts[w] - pts[v])) : pts[w];
     if (a == b) continue;
     wet.emplace_back(a, b);
-    if (any) piece(a, b, dynamic);
+    if (!any) continue;
+    // The dynamic pressure has a kink at the calm water level (held constant above it): a piece across Z = 0
+    // is split there, so that the Gauss–Legendre rule integrates smooth pressures only.
+    const double za = eta(2) + place(a).z(), zb = eta(2) + place(b).z();
+    if ((za < 0.0 && zb > 0.0) || (za > 0.0 && zb < 0.0)) {
+      const Eigen::Vector2d m = a + za / (za - zb) * (b - a);
+      piece(a, m, dynamic), piece(m, b, dynamic);
+    } else {
+      piece(a, b, dynamic);
+    }
   }
   // The chords closing the wet pieces (from each piece's end to the next piece's start), with ρ g Z.
   for (std::size_t q = 0; q < wet.size(); ++q) {

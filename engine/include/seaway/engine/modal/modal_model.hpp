@@ -267,6 +267,8 @@ class ModalSimulator final : public Simulator {
   [[nodiscard]] SimulationResult run_regular(double amplitude, double omega, double heading,
                                              const RunSettings& settings, std::span<const std::string> outputs,
                                              SimulatorWorkspace& workspace) const;
+  /// The angle of vanishing stability of the vessel's GZ curve [rad] (see the member).
+  [[nodiscard]] double vanishing_angle() const { return vanishing_angle_; }
   /// Still-water sectional loads at the cuts (the part subtracted from the reported loads), by output name.
   [[nodiscard]] std::vector<std::pair<std::string, double>> still_water_loads() const;
   /// Timings of the last run with `workspace`.
@@ -278,7 +280,9 @@ class ModalSimulator final : public Simulator {
   /// (amplitude 0) or under a regular wave frozen at t = 0 with elevation Re{A e^{iε} e^{−ikx cos β}} at the
   /// stations (amplitude A [m], frequency ω [rad/s], heading β [rad], phase ε [rad]; ε = 0 puts a crest at
   /// midship); `dynamic_fk` adds the dynamic Froude–Krylov force on the mean contour at that instant (the linear
-  /// part run() synthesises with the wave). Earth-axes force [N] and moment about the body origin [N·m].
+  /// part run() synthesises with the wave; with ModalSimulatorOptions::fk_instantaneous, the dynamic pressure
+  /// integrated over the instantaneous wetted contour as run() does). Earth-axes force [N] and moment about the
+  /// body origin [N·m].
   [[nodiscard]] std::array<double, 6> restoring_load(const std::array<double, 6>& pose, double amplitude = 0.0,
                                                      double omega = 0.0, double heading = 0.0, double phase = 0.0,
                                                      bool dynamic_fk = false) const;
@@ -293,13 +297,21 @@ class ModalSimulator final : public Simulator {
  private:
   struct Wave;
   struct Cache;
+  class WaveSynthesis;  // run(): the wave series of a realization
+  class Integration;    // integrate(): the steps and the outputs
   SimulationResult integrate(const Wave& wave, const RunSettings& settings, std::span<const std::string> outputs,
                              SimulatorWorkspace& workspace) const;
+  void stability_from_gz_curve();
   ModalSections sections_;
   double speed_;
   ModalSimulatorOptions options_;
   std::shared_ptr<Cache> cache_;     // memory kernels per dt, built on first use (thread-safe)
   std::vector<double> still_water_;  // still-water loads per load output
+  // From the vessel's GZ curve (vessel/hydrostatics.hpp, fixed trim, 1° steps to 90°): the angle of vanishing
+  // stability [rad] (0 if GZ ≤ 0 at every angle, π/2 if it does not vanish by then, NaN if the curve cannot
+  // be computed) and the dynamic stability to it, m g ∫ GZ⁺ dφ [J] (capsize vs divergence, integrate()).
+  // energy_scale_ = m g ∫ |GZ| dφ over 0…90° [J] bounds the roll energy of a physical motion.
+  double vanishing_angle_ = 0, capsize_energy_ = 0, energy_scale_ = 0;
 };
 
 /// The factory campaigns use.
