@@ -69,7 +69,8 @@ double station_diffraction_error(const ModalSections& modal, double omega, doubl
 
 TEST_F(ModalDiffraction, StationForceIsHaskindsDiffraction) {
   // Exact impedances and potentials: equal to round-off (measured ≤ 7e-16); those of the a', b' grid (the
-  // time-domain model's): within the linear interpolation of the potentials between grid points (measured ≤ 0.7 %).
+  // time-domain model's): within the cubic interpolation of the potentials between grid points (measured ≤ 0.06 %;
+  // linear interpolation gave 0.7 %).
   // With the least-squares projection alone: 4–33 % (heave at ω = 7.25 rad/s in beam seas 33 %).
   for (const auto& [omega, beta_deg, speed] :
        {std::tuple{7.25, 90.0, 0.0}, std::tuple{5.25, 90.0, 0.0}, std::tuple{5.0, 135.0, 0.0},
@@ -77,7 +78,7 @@ TEST_F(ModalDiffraction, StationForceIsHaskindsDiffraction) {
     const double beta = beta_deg * pi / 180.0;
     EXPECT_LT(station_diffraction_error(*modal_, omega, beta, speed, false), 1e-9)
         << "omega " << omega << " heading " << beta_deg << " U " << speed;
-    EXPECT_LT(station_diffraction_error(*modal_, omega, beta, speed, true), 1e-2)
+    EXPECT_LT(station_diffraction_error(*modal_, omega, beta, speed, true), 2e-3)
         << "omega " << omega << " heading " << beta_deg << " U " << speed;
   }
 }

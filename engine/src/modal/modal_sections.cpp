@@ -4,6 +4,7 @@
 #include <Eigen/SVD>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -369,15 +370,23 @@ Matrix3cd ModalSections::impedance_interpolated(std::size_t k, double omega_e) c
 std::vector<Complex> ModalSections::radiation_potentials(std::size_t k, double omega_e, bool interpolated) const {
   const double w = std::abs(omega_e);
   std::vector<Complex> out;
-  if (interpolated && w > grid_.front() && w < grid_.back()) {
-    // Linear in ω between the grid points, as a' and b' in impedance_interpolated().
+  const auto& grid = potential_grid_[k];
+  if (interpolated && w <= grid_.front()) {
+    out = grid.front();  // below the grid: its first point, as a' in impedance_interpolated()
+  } else if (interpolated && w >= grid_.back()) {
+    out = grid.back();  // above it: its last point (the diffraction of such short waves is small)
+  } else if (interpolated) {
+    // Cubic (4-point Lagrange) in ω on the uniform grid, the nodes shifted inwards at its ends.
     const double step = grid_[1] - grid_[0];
     const auto i = static_cast<std::size_t>(std::floor((w - grid_.front()) / step));
-    const std::size_t lo = std::min(i, grid_.size() - 2);
-    const double t = (w - grid_[lo]) / (grid_[lo + 1] - grid_[lo]);
-    const auto &a = potential_grid_[k][lo], &b = potential_grid_[k][lo + 1];
-    out.resize(a.size());
-    for (std::size_t p = 0; p < a.size(); ++p) out[p] = (1 - t) * a[p] + t * b[p];
+    const std::size_t first = std::min(i > 0 ? i - 1 : 0, grid_.size() - 4);
+    const double t = (w - grid_[first]) / step;  // node offsets 0, 1, 2, 3
+    const std::array<double, 4> c{-(t - 1) * (t - 2) * (t - 3) / 6.0, t * (t - 2) * (t - 3) / 2.0,
+                                  -t * (t - 1) * (t - 3) / 2.0, t * (t - 1) * (t - 2) / 6.0};
+    out.assign(grid[first].size(), Complex{});
+    for (std::size_t m = 0; m < 4; ++m) {
+      for (std::size_t p = 0; p < out.size(); ++p) out[p] += c[m] * grid[first + m][p];
+    }
   } else {
     const auto solution = strip_.solvers()[static_cast<std::size_t>(stations_[k].solver)].solve(w);
     for (const auto& mode : solution.potential) out.insert(out.end(), mode.begin(), mode.end());

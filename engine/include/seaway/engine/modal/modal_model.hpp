@@ -128,9 +128,9 @@ class ModalSections {
   /// All stations' impedances at ω_e (exact solves).
   [[nodiscard]] std::vector<Matrix3cd> impedances(double omega_e) const;
   /// The wave blocks of station k for wave frequency ω [rad/s], heading β [rad], speed U [m/s]: β_w at the encounter
-  /// frequency with the radiation potentials and impedance of the grid (`interpolated`, as impedance_interpolated(),
-  /// exact solves outside the grid) or of exact close-fit solves (as impedance()), so that −Z β_w with that Z is
-  /// Haskind's diffraction density.
+  /// frequency with the radiation potentials and impedance of the grid (`interpolated`: as impedance_interpolated(),
+  /// the potentials cubic in ω, the end points' outside the grid) or of exact close-fit solves (as impedance()), so
+  /// that −Z β_w with that Z is Haskind's diffraction density.
   [[nodiscard]] StationWave wave(std::size_t k, double omega, double beta, double speed = 0.0,
                                  bool interpolated = true) const;
 
@@ -179,7 +179,8 @@ class ModalSections {
   /// Only the vessel, the options and the strip model (cheap); the codec fills every other member.
   ModalSections(const Vessel& vessel, const ModalOptions& options, Restore);
   /// The radiation potentials ψ_j (j = sway, heave, roll) of station k at the panel middles at ω_e, mode-major,
-  /// from the grid (linear in ω) or an exact solve; conjugated for ω_e < 0.
+  /// from the grid (4-point Lagrange in ω, the end points' values outside it) or an exact solve; conjugated for
+  /// ω_e < 0.
   [[nodiscard]] std::vector<std::complex<double>> radiation_potentials(std::size_t k, double omega_e,
                                                                        bool interpolated) const;
   // The steps of the constructor, in order (modal_sections.cpp).
