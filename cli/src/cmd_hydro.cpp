@@ -34,8 +34,9 @@ std::string amplitude_phase(std::complex<double> value) {
   return "," + shortest(std::abs(value)) + "," + shortest(std::arg(value) * 180.0 / std::numbers::pi);
 }
 
-void write_rao(const engine::StripModel& model, const std::vector<double>& omega, double beta, double speed,
-               Context& ctx) {
+// The motion RAOs of either model (StripModel or ModalSections: response(ω, β, U) with omega_e and rao).
+template <typename Model>
+std::string rao_csv(const Model& model, const std::vector<double>& omega, double beta, double speed) {
   std::string text = "omega,omega_e";
   for (const char* name : dof_names) text += std::string(",") + name + "_amp," + name + "_phase";
   text += "\n";
@@ -45,7 +46,12 @@ void write_rao(const engine::StripModel& model, const std::vector<double>& omega
     for (int dof = 0; dof < 6; ++dof) text += amplitude_phase(r.rao(dof));
     text += "\n";
   }
-  ctx.out << text;
+  return text;
+}
+
+void write_rao(const engine::StripModel& model, const std::vector<double>& omega, double beta, double speed,
+               Context& ctx) {
+  ctx.out << rao_csv(model, omega, beta, speed);
 }
 
 void write_coefficients(const engine::StripModel& model, const std::vector<double>& omega_e, double speed,
@@ -144,21 +150,6 @@ std::string modal_loads_csv(const engine::ModalSections& model, const engine::Ve
   return text;
 }
 
-// The modal twin's motion RAOs (the stf columns).
-std::string modal_rao_csv(const engine::ModalSections& model, const std::vector<double>& omega, double beta,
-                          double speed) {
-  std::string text = "omega,omega_e";
-  for (const char* name : dof_names) text += std::string(",") + name + "_amp," + name + "_phase";
-  text += "\n";
-  for (double w : omega) {
-    const auto r = model.response(w, beta, speed);
-    text += shortest(w) + "," + shortest(r.omega_e);
-    for (int dof = 0; dof < 6; ++dof) text += amplitude_phase(r.rao(dof));
-    text += "\n";
-  }
-  return text;
-}
-
 // The modal model's frequency-domain twin (docs/time_domain.md "Modal model"): the same columns as stf.
 void run_modal(const engine::Vessel& vessel, const std::vector<double>& omega, const HydroArgs& args, double speed,
                Context& ctx) {
@@ -171,7 +162,7 @@ void run_modal(const engine::Vessel& vessel, const std::vector<double>& omega, c
   } else if (args.quantity == "loads") {
     ctx.out << modal_loads_csv(model, vessel, omega, beta, speed);
   } else {
-    ctx.out << modal_rao_csv(model, omega, beta, speed);
+    ctx.out << rao_csv(model, omega, beta, speed);
   }
 }
 

@@ -357,27 +357,13 @@ enum class RunSearch { found, all_kept, all_dry };
   return wrong == 0;
 }
 
-// The shoelace sums of the kept run: the kept edges entry → … → exit from the prefix sums, then the exit edge
-// exit → exit + 1 (d ≤ 0 → d > 0) to its crossing, the waterline chord, and the entry edge entry − 1 → entry from
-// its crossing.
-[[gnu::always_inline]] inline ClipMoments kept_run_moments(const ClipPolygon& poly, const RunEnd& entry,
-                                                           const RunEnd& exit) {
+// The crossing edges of the kept run, each passed to add(y_a, z_a, y_b, z_b): the exit edge exit → exit + 1
+// (d ≤ 0 → d > 0) to its crossing, the waterline chord, and the entry edge entry − 1 → entry from its crossing.
+template <typename Add>
+[[gnu::always_inline]] inline void add_crossings(const ClipPolygon& poly, const RunEnd& entry, const RunEnd& exit,
+                                                 Add&& add) {
   const std::size_t n = poly.size();
   const std::size_t in = entry.vertex, out = exit.vertex;
-  double twice, my, mz;
-  if (in <= out) {
-    twice = poly.sum_cross[out] - poly.sum_cross[in];
-    my = poly.sum_y[out] - poly.sum_y[in];
-    mz = poly.sum_z[out] - poly.sum_z[in];
-  } else {
-    twice = poly.sum_cross[n] - poly.sum_cross[in] + poly.sum_cross[out];
-    my = poly.sum_y[n] - poly.sum_y[in] + poly.sum_y[out];
-    mz = poly.sum_z[n] - poly.sum_z[in] + poly.sum_z[out];
-  }
-  auto add = [&](double ay, double az, double by, double bz) {
-    const double c = ay * bz - by * az;
-    twice += c, my += c * (ay + by), mz += c * (az + bz);
-  };
   double ly = poly.y[out], lz = poly.z[out];
   if (exit.d < 0) {
     const std::size_t b = out + 1 == n ? std::size_t{0} : out + 1;
@@ -395,7 +381,47 @@ enum class RunSearch { found, all_kept, all_dry };
   } else {
     add(ly, lz, poly.y[in], poly.z[in]);
   }
+}
+
+// A prefix sum S over the kept edges entry → … → exit (S[i] the sum over edges 0..i−1, S[n] the whole).
+template <typename Prefix>
+[[gnu::always_inline]] inline double kept_range(std::size_t n, const RunEnd& entry, const RunEnd& exit,
+                                                Prefix&& prefix) {
+  const std::size_t in = entry.vertex, out = exit.vertex;
+  return in <= out ? prefix(out) - prefix(in) : prefix(n) - prefix(in) + prefix(out);
+}
+
+// The shoelace sums of the kept run: the kept edges from the prefix sums, then the crossings.
+[[gnu::always_inline]] inline ClipMoments kept_run_moments(const ClipPolygon& poly, const RunEnd& entry,
+                                                           const RunEnd& exit) {
+  const std::size_t n = poly.size();
+  double twice = kept_range(n, entry, exit, [&](std::size_t i) { return poly.sum_cross[i]; });
+  double my = kept_range(n, entry, exit, [&](std::size_t i) { return poly.sum_y[i]; });
+  double mz = kept_range(n, entry, exit, [&](std::size_t i) { return poly.sum_z[i]; });
+  add_crossings(poly, entry, exit, [&](double ay, double az, double by, double bz) {
+    const double c = ay * bz - by * az;
+    twice += c, my += c * (ay + by), mz += c * (az + bz);
+  });
   return {twice, my, mz};
+}
+
+// The kept run of a clip: both ends, or that the section is all kept, all dry, or kept in several runs.
+enum class RunFound { one, all_kept, all_dry, several };
+[[gnu::always_inline]] inline RunFound find_run(const ClipPolygon& poly, const ClipLine& line, ClipHint& hint,
+                                                RunEnd& entry, RunEnd& exit) {
+  const std::size_t n = poly.size();
+  switch (find_exit(poly, line, hint.exit < n ? hint.exit : 0, exit)) {
+    case RunSearch::all_kept:
+      return RunFound::all_kept;
+    case RunSearch::all_dry:
+      return RunFound::all_dry;
+    case RunSearch::found:
+      break;
+  }
+  entry = find_entry(poly, line, hint.entry < n ? hint.entry : exit.vertex);
+  if (!poly.convex && !single_run(poly, line, entry.vertex, exit.vertex)) return RunFound::several;
+  hint.exit = exit.vertex, hint.entry = entry.vertex;
+  return RunFound::one;
 }
 
 // The same clip for a convex polygon, whose kept vertices (n·p ≤ level) form one cyclic run entry..exit:
@@ -407,19 +433,17 @@ enum class RunSearch { found, all_kept, all_dry };
 [[gnu::always_inline]] inline ClipMoments clip_convex_moments(const ClipPolygon& poly, const Eigen::Vector2d& normal,
                                                               double level, ClipHint& hint) {
   const std::size_t n = poly.size();
-  const ClipLine line{normal.x(), normal.y(), level};
-  RunEnd exit;
-  switch (find_exit(poly, line, hint.exit < n ? hint.exit : 0, exit)) {
-    case RunSearch::all_kept:
+  RunEnd entry, exit;
+  switch (find_run(poly, ClipLine{normal.x(), normal.y(), level}, hint, entry, exit)) {
+    case RunFound::all_kept:
       return {poly.sum_cross[n], poly.sum_y[n], poly.sum_z[n]};  // the whole section
-    case RunSearch::all_dry:
+    case RunFound::all_dry:
       return {};
-    case RunSearch::found:
+    case RunFound::several:
+      return clip_scan_moments(poly, normal, level);
+    case RunFound::one:
       break;
   }
-  const RunEnd entry = find_entry(poly, line, hint.entry < n ? hint.entry : exit.vertex);
-  if (!poly.convex && !single_run(poly, line, entry.vertex, exit.vertex)) return clip_scan_moments(poly, normal, level);
-  hint.exit = exit.vertex, hint.entry = entry.vertex;
   return kept_run_moments(poly, entry, exit);
 }
 
@@ -428,58 +452,33 @@ enum class RunSearch { found, all_kept, all_dry };
 inline SecondMoments clip_convex_second_moments(const ClipPolygon& poly, const Eigen::Vector2d& normal, double level,
                                                 ClipHint& hint) {
   const std::size_t n = poly.size();
-  const ClipLine line{normal.x(), normal.y(), level};
-  RunEnd exit;
-  double twice = 0, my = 0, mz = 0, yy = 0, yz = 0, zz = 0;
-  auto whole = [&] {
-    return SecondMoments{poly.sum_cross[n] / 2.0, poly.sum_y[n] / 6.0, poly.sum_z[n] / 6.0,
-                         poly.sum_yy[n - 1] / 12.0, poly.sum_yz[n - 1] / 24.0, poly.sum_zz[n - 1] / 12.0};
+  // sum_yy … hold S[i + 1] at index i.
+  auto shifted = [](const std::vector<double>& v) {
+    return [&v](std::size_t i) { return i == 0 ? 0.0 : v[i - 1]; };
   };
-  switch (find_exit(poly, line, hint.exit < n ? hint.exit : 0, exit)) {
-    case RunSearch::all_kept:
-      return whole();
-    case RunSearch::all_dry:
+  RunEnd entry, exit;
+  switch (find_run(poly, ClipLine{normal.x(), normal.y(), level}, hint, entry, exit)) {
+    case RunFound::all_kept:
+      return {poly.sum_cross[n] / 2.0, poly.sum_y[n] / 6.0,          poly.sum_z[n] / 6.0,
+              poly.sum_yy[n - 1] / 12.0, poly.sum_yz[n - 1] / 24.0, poly.sum_zz[n - 1] / 12.0};
+    case RunFound::all_dry:
       return {};
-    case RunSearch::found:
+    case RunFound::several:
+      return clipped_second_moments(poly.points, normal, level);
+    case RunFound::one:
       break;
   }
-  const RunEnd entry = find_entry(poly, line, hint.entry < n ? hint.entry : exit.vertex);
-  if (!poly.convex && !single_run(poly, line, entry.vertex, exit.vertex)) {
-    return clipped_second_moments(poly.points, normal, level);
-  }
-  hint.exit = exit.vertex, hint.entry = entry.vertex;
-  const std::size_t in = entry.vertex, out = exit.vertex;
-  // Prefix sums S[i] over edges 0..i−1: sum_cross has n + 1 entries, sum_yy … n entries (S[i + 1] at index i).
-  auto range = [&](const std::vector<double>& s, bool shifted) {
-    auto at = [&](std::size_t i) { return shifted ? (i == 0 ? 0.0 : s[i - 1]) : s[i]; };
-    return in <= out ? at(out) - at(in) : at(n) - at(in) + at(out);
-  };
-  twice = range(poly.sum_cross, false), my = range(poly.sum_y, false), mz = range(poly.sum_z, false);
-  yy = range(poly.sum_yy, true), yz = range(poly.sum_yz, true), zz = range(poly.sum_zz, true);
-  auto add = [&](double ay, double az, double by, double bz) {
+  const ClipMoments first = kept_run_moments(poly, entry, exit);
+  double yy = kept_range(n, entry, exit, shifted(poly.sum_yy));
+  double yz = kept_range(n, entry, exit, shifted(poly.sum_yz));
+  double zz = kept_range(n, entry, exit, shifted(poly.sum_zz));
+  add_crossings(poly, entry, exit, [&](double ay, double az, double by, double bz) {
     const double c = ay * bz - by * az;
-    twice += c, my += c * (ay + by), mz += c * (az + bz);
     yy += c * (ay * ay + ay * by + by * by);
     yz += c * (2.0 * ay * az + ay * bz + by * az + 2.0 * by * bz);
     zz += c * (az * az + az * bz + bz * bz);
-  };
-  double ly = poly.y[out], lz = poly.z[out];
-  if (exit.d < 0) {
-    const std::size_t b = out + 1 == n ? std::size_t{0} : out + 1;
-    const double f = exit.d / (exit.d - exit.d_outside);
-    ly = poly.y[out] + (poly.y[b] - poly.y[out]) * f, lz = poly.z[out] + (poly.z[b] - poly.z[out]) * f;
-    add(poly.y[out], poly.z[out], ly, lz);
-  }
-  if (entry.d < 0) {
-    const std::size_t a = in == 0 ? n - 1 : in - 1;
-    const double f = entry.d_outside / (entry.d_outside - entry.d);
-    const double xy = poly.y[a] + (poly.y[in] - poly.y[a]) * f, xz = poly.z[a] + (poly.z[in] - poly.z[a]) * f;
-    add(ly, lz, xy, xz);
-    add(xy, xz, poly.y[in], poly.z[in]);
-  } else {
-    add(ly, lz, poly.y[in], poly.z[in]);
-  }
-  return {twice / 2.0, my / 6.0, mz / 6.0, yy / 12.0, yz / 24.0, zz / 12.0};
+  });
+  return {first.twice / 2.0, first.my / 6.0, first.mz / 6.0, yy / 12.0, yz / 24.0, zz / 12.0};
 }
 
 inline AreaProperties clip_convex(const ClipPolygon& poly, const Eigen::Vector2d& normal, double level,
