@@ -26,11 +26,17 @@ constexpr double knot = 1852.0 / 3600.0;  // m/s
 
 VesselKey key(std::string table, std::string name, std::string unit, std::string description,
               std::optional<double> default_value, double min, bool min_inclusive, double max = inf) {
-  return {std::move(table), std::move(name),
-          std::move(unit),  std::move(description),
-          default_value,    min,
-          min_inclusive,    max,
-          max != inf};
+  VesselKey k;
+  k.table = std::move(table);
+  k.name = std::move(name);
+  k.unit = std::move(unit);
+  k.description = std::move(description);
+  k.default_value = default_value;
+  k.min = min;
+  k.min_inclusive = min_inclusive;
+  k.max = max;
+  k.max_inclusive = max != inf;
+  return k;
 }
 
 const std::vector<std::string>& string_keys(const std::string& table) {

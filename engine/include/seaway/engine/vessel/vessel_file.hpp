@@ -10,21 +10,15 @@
 #include <vector>
 
 #include "seaway/engine/vessel/vessel.hpp"
+#include "seaway/spectra/spectrum_factory.hpp"
 
 namespace seaway::engine {
 
-/// One numeric key of the vessel file.
-struct VesselKey {
-  std::string table;                    ///< e.g. "mass"
-  std::string name;                     ///< e.g. "kxx"
-  std::string unit;                     ///< e.g. "m"; "-" dimensionless
-  std::string description;              ///< one line
-  std::optional<double> default_value;  ///< absent: required or derived (see description)
-  double min = 0.0;
-  bool min_inclusive = false;
-  double max = 0.0;
-  bool max_inclusive = true;
-  /// The allowed range as text, e.g. "kxx > 0 m".
+/// One numeric key of the vessel file: a parameter (name, e.g. "kxx"; unit; description; default, absent when
+/// required or derived; range) of the table it belongs to. Its range may be open to ±∞.
+struct VesselKey : spectra::ParameterSpec {
+  std::string table;  ///< e.g. "mass"
+  /// The allowed range as text, e.g. "kxx > 0 m" (an infinite bound left out).
   [[nodiscard]] std::string allowed() const;
 };
 
