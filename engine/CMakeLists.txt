@@ -2,6 +2,7 @@ seaway_add_library(engine SOURCES
   src/hydro2d/frank_close_fit.cpp
   src/vessel/gdf_mesh.cpp
   src/hydro2d/green_function_2d.cpp
+  src/hydro2d/panel_arcs.cpp
   src/vessel/hull.cpp
   src/database/hydro_database.cpp
   src/vessel/hydrostatics.cpp

@@ -45,3 +45,4 @@ seaway_add_test(test_modal_fk_instantaneous LABEL analytic SOURCES test_modal_fk
 seaway_add_test(test_modal_submergence_sim LABEL analytic SOURCES test_modal_submergence_sim.cpp LIBS seaway::engine)
 seaway_add_test(test_modal_weak_nonlinear LABEL analytic SOURCES test_modal_weak_nonlinear.cpp LIBS seaway::engine)
 seaway_add_test(test_modal_loads_after_run LABEL analytic SOURCES test_modal_loads_after_run.cpp LIBS seaway::engine)
+seaway_add_test(test_close_fit_accuracy LABEL analytic SOURCES test_close_fit_accuracy.cpp LIBS seaway::engine)

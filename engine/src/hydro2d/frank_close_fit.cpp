@@ -7,6 +7,7 @@
 #include <span>
 
 #include "seaway/engine/hydro2d/green_function_2d.hpp"
+#include "seaway/engine/hydro2d/panel_arcs.hpp"
 #include "seaway/kernels/error.hpp"
 
 namespace seaway::engine {
@@ -43,7 +44,28 @@ void mirror_rows(Influence& inf, Eigen::Index nb, Eigen::Index nl) {
   }
 }
 
-Influence assemble(const std::vector<Panel>& body, const std::vector<Panel>& lid, double k, FreeSurface surface) {
+/// n_i·∇ of ∫ ln r ds (`direct`) and of ∫ ln r' ds (`image`) over body arc j at body collocation point i (the
+/// arc middles): the Rankine part of the body rows' normal velocity, on the curved panels (panel_arcs.hpp).
+struct ArcRankine {
+  Eigen::MatrixXd direct, image;
+};
+
+ArcRankine arc_rankine(const std::vector<Panel>& body, const std::vector<PanelArc>& arcs) {
+  const auto nb = static_cast<Eigen::Index>(body.size());
+  ArcRankine out{Eigen::MatrixXd::Zero(nb, nb), Eigen::MatrixXd::Zero(nb, nb)};
+  for (Eigen::Index row = 0; row < nb; ++row) {
+    for (Eigen::Index col = 0; col < nb; ++col) {
+      const auto& arc = arcs[static_cast<std::size_t>(col)];
+      const auto& p = body[static_cast<std::size_t>(row)];
+      out.direct(row, col) = arc_normal_derivative(arc, p.middle, p.normal, false, row == col);
+      out.image(row, col) = arc_normal_derivative(arc, p.middle, p.normal, true, false);
+    }
+  }
+  return out;
+}
+
+Influence assemble(const std::vector<Panel>& body, const std::vector<Panel>& lid, double k, FreeSurface surface,
+                   const ArcRankine& arcs) {
   const auto nb = static_cast<Eigen::Index>(body.size());
   const auto nl = static_cast<Eigen::Index>(lid.size());
   const Eigen::Index n = nb + nl;
@@ -60,6 +82,13 @@ Influence assemble(const std::vector<Panel>& body, const std::vector<Panel>& lid
         // (not Eigen dot(): it conjugates its first argument)
         inf.system(row, col) =
             influence.gradient(0) * body[row].normal.x() + influence.gradient(1) * body[row].normal.y();
+        if (col < nb) {
+          // The Rankine part on the arcs instead of the chords: ln r − ln r' (infinite) or ln r + ln r'.
+          const auto chord = rankine_influence(source, body[row].middle, surface, on);
+          const double sign = surface == FreeSurface::infinite_frequency ? -1.0 : 1.0;
+          inf.system(row, col) += arcs.direct(row, col) + sign * arcs.image(row, col) -
+                                  (chord.gradient(0) * body[row].normal.x() + chord.gradient(1) * body[row].normal.y());
+        }
         inf.potential(row, col) = influence.potential;
         continue;
       }
@@ -79,6 +108,7 @@ struct CachedInfluence {
   struct Entry {
     Eigen::Index row = 0, col = 0;
     PanelInfluence rankine;                 // ∫ (ln r + ln r') ds and its gradient
+    double rankine_normal = 0.0;            // its normal (body rows, on the arcs) or vertical (lid rows) derivative
     std::size_t first_node = 0, nodes = 0;  // range in `nodes`
     double length = 0.0;                    // source panel length [m]
   };
@@ -86,7 +116,7 @@ struct CachedInfluence {
   std::vector<SmoothNode> nodes;
 };
 
-CachedInfluence cache_influence(const std::vector<Panel>& body, const std::vector<Panel>& lid) {
+CachedInfluence cache_influence(const std::vector<Panel>& body, const std::vector<Panel>& lid, const ArcRankine& arcs) {
   const auto nb = static_cast<Eigen::Index>(body.size());
   const auto nl = static_cast<Eigen::Index>(lid.size());
   CachedInfluence cache;
@@ -100,6 +130,15 @@ CachedInfluence cache_influence(const std::vector<Panel>& body, const std::vecto
       entry.row = row;
       entry.col = col;
       entry.rankine = rankine_influence(source, field, FreeSurface::finite_frequency, on);
+      if (row >= nb) {
+        // (on z = 0 the vertical derivative of ln r + ln r' vanishes for body sources, arcs or chords)
+        entry.rankine_normal = entry.rankine.gradient(1).real();
+      } else if (col >= nb) {
+        entry.rankine_normal = entry.rankine.gradient(0).real() * body[row].normal.x() +
+                               entry.rankine.gradient(1).real() * body[row].normal.y();
+      } else {
+        entry.rankine_normal = arcs.direct(row, col) + arcs.image(row, col);
+      }
       const auto nodes = smooth_nodes(source, field);
       entry.first_node = cache.nodes.size();
       entry.nodes = nodes.size();
@@ -123,13 +162,13 @@ Influence assemble_cached(const std::vector<Panel>& body, const std::vector<Pane
     const auto smooth = smooth_influence(
         std::span<const SmoothNode>(cache.nodes.data() + entry.first_node, entry.nodes), entry.length, k);
     const std::complex<double> potential = entry.rankine.potential + smooth.potential;
-    const Eigen::Vector2cd gradient = entry.rankine.gradient + smooth.gradient;
     if (entry.row < nb) {
       const Eigen::Vector2d& normal = body[entry.row].normal;
-      inf.system(entry.row, entry.col) = gradient(0) * normal.x() + gradient(1) * normal.y();
+      inf.system(entry.row, entry.col) =
+          entry.rankine_normal + smooth.gradient(0) * normal.x() + smooth.gradient(1) * normal.y();
       inf.potential(entry.row, entry.col) = potential;
     } else {
-      inf.system(entry.row, entry.col) = gradient(1);
+      inf.system(entry.row, entry.col) = entry.rankine_normal + smooth.gradient(1);
     }
   }
   mirror_rows(inf, nb, nl);
@@ -206,7 +245,53 @@ Complex far_field_sum(const std::vector<Panel>& body, const std::vector<Panel>& 
 
 }  // namespace
 
+namespace {
+
+Panel make_panel(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  Panel p;
+  p.start = a;
+  p.end = b;
+  p.length = (b - a).norm();
+  const Eigen::Vector2d e = (b - a) / p.length;
+  p.middle = 0.5 * (a + b);
+  p.normal = Eigen::Vector2d(e.y(), -e.x());
+  return p;
+}
+
+/// Halvings of the panel at each waterline towards the waterline (its lengths L/2, L/4, …, L/16, L/16): the
+/// source density is singular where the body meets the free surface and the interior lid, and equal panels there
+/// left a first-order error in the damping (semicircle, 40 panels a side, ω√(R/g) = 1.8: +5.0 % against
+/// Ursell's solution with equal panels, +1.4 % graded; tests/analytic/test_close_fit_accuracy.cpp).
+constexpr int kWaterlineLevels = 4;
+
+/// The panel at each waterline split `levels` times in halves towards the waterline, the new nodes on its arc.
+std::vector<Panel> grade_waterline(const std::vector<Panel>& body, int levels) {
+  if (levels <= 0 || body.size() < 2) return body;
+  const auto arcs = panel_arcs(body);
+  std::vector<double> cuts{1.0};  // parameters from the waterline end
+  for (int l = 0; l < levels; ++l) cuts.push_back(cuts.back() * 0.5);
+  cuts.push_back(0.0);  // 1, 1/2, …, 0 (waterline)
+  std::vector<Panel> out;
+  // Starboard: panel 0 runs from the waterline (s = 0) to s = 1.
+  for (std::size_t c = cuts.size() - 1; c > 0; --c) {
+    out.push_back(make_panel(arc_point(arcs.front(), cuts[c]), arc_point(arcs.front(), cuts[c - 1])));
+  }
+  out.front().start = body.front().start;
+  out.back().end = body.front().end;
+  out.back() = make_panel(out.back().start, out.back().end);
+  out.front() = make_panel(out.front().start, out.front().end);
+  for (std::size_t idx = 1; idx + 1 < body.size(); ++idx) out.push_back(body[idx]);
+  // Port: the last panel runs from s = 0 to the waterline at s = 1.
+  for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+    out.push_back(make_panel(arc_point(arcs.back(), 1.0 - cuts[c]), arc_point(arcs.back(), 1.0 - cuts[c + 1])));
+  }
+  return out;
+}
+
+}  // namespace
+
 struct FrankCloseFit::Geometry {
+  ArcRankine arcs;
   CachedInfluence finite;
 };
 
@@ -222,22 +307,29 @@ FrankCloseFit::FrankCloseFit(const SectionContour& wetted, const CloseFitOptions
     throw InputError({}, "panels_per_side", std::to_string(options.panels_per_side), "too few panels", ">= 2");
   }
   panels_ = panelize(wetted, options.panels_per_side);
+  const double waterline_length = std::max(panels_.front().length, panels_.back().length);
+  panels_ = grade_waterline(panels_, kWaterlineLevels);
+  // The panels stand for arcs through their end points (panel_arcs.hpp): collocation at the arc middles.
+  const auto arcs = panel_arcs(panels_);
+  for (std::size_t idx = 0; idx < panels_.size(); ++idx) panels_[idx].middle = arc_point(arcs[idx], 0.5);
   half_breadth_ = wetted.points.back().y;
   area_ = wetted_area(wetted);
   if (area_ <= 0.0) throw InputError("section contour encloses no area below the waterline");
   if (options.remove_irregular_frequencies && half_breadth_ > 0.0) {
     // Lid panels twice as long as the body panels next to the waterline: the lid only has to remove the
     // interior resonance, and its sources are weak (the irregular-frequency test holds at this spacing).
-    const double spacing = 2.0 * std::max(panels_.front().length, panels_.back().length);
+    const double spacing = 2.0 * waterline_length;
     const int count =
         std::clamp(static_cast<int>(std::ceil(2.0 * half_breadth_ / spacing)), 4, 2 * options.panels_per_side);
     lid_ = lid_panels(half_breadth_, count);
   }
-  geometry_ = std::make_shared<const Geometry>(Geometry{cache_influence(panels_, lid_)});
+  auto rankine = arc_rankine(panels_, arcs);
+  auto finite = cache_influence(panels_, lid_, rankine);
+  geometry_ = std::make_shared<const Geometry>(Geometry{std::move(rankine), std::move(finite)});
 }
 
 SectionSolution FrankCloseFit::solve_infinite() const {
-  const auto influence = assemble(panels_, {}, 0.0, FreeSurface::infinite_frequency);
+  const auto influence = assemble(panels_, {}, 0.0, FreeSurface::infinite_frequency, geometry_->arcs);
   const auto nb = static_cast<Eigen::Index>(panels_.size());
   Eigen::MatrixXcd rhs(nb, 3);
   for (Eigen::Index row = 0; row < nb; ++row) {
