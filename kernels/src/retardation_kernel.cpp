@@ -283,8 +283,12 @@ void run_check(RetardationKernel& kernel, const DampingTable& table, std::size_t
   const std::size_t cut = truncation_index(kernel.kdot, options.decay_tolerance);
   check.t_trunc = kernel.t[cut];
   const std::span<const double> t_all(kernel.t), kdot_all(kernel.kdot);
-  const auto full = discrete_coefficients(options.dt, kdot_all, 0.0, omega);
-  const auto truncated = discrete_coefficients(options.dt, kdot_all.first(cut + 1), 0.0, omega);
+  auto rebuild = [&](std::span<const double> t, std::span<const double> kdot) {
+    return options.rebuild == CheckRebuild::trapezoidal ? discrete_coefficients(options.dt, kdot, 0.0, omega)
+                                                        : rebuild_coefficients(t, kdot, 0.0, omega);
+  };
+  const auto full = rebuild(t_all, kdot_all);
+  const auto truncated = rebuild(t_all.first(cut + 1), kdot_all.first(cut + 1));
   if (table.a_inf && options.a_inf == AddedMassChoice::given_or_fit) {
     kernel.a_inf = *table.a_inf;
     kernel.a_inf_source = AddedMassSource::given;

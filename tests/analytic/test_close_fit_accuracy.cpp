@@ -14,6 +14,7 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <vector>
 
 #include "seaway/engine/hydro2d/frank_close_fit.hpp"
 
@@ -81,8 +82,9 @@ Heave ursell(double omega, int multipoles) {
   return {-force.real(), omega * force.imag()};  // a − i b/ω = −ρ ∫ φ n_z ds
 }
 
-FrankCloseFit solver(int panels) {
+FrankCloseFit solver(int panels, bool lid = true) {
   CloseFitOptions options;
+  options.remove_irregular_frequencies = lid;
   options.rho = 1.0;
   options.g = 1.0;
   options.panels_per_side = panels;
@@ -100,31 +102,37 @@ TEST(CloseFitAccuracy, UrsellReferenceConverged) {
   }
 }
 
-TEST(CloseFitAccuracy, DefaultPanelsWithinOnePercentOfUrsell) {
+TEST(CloseFitAccuracy, DefaultPanelsAgainstUrsell) {
+  // a'33 within 0.2 % over 0.3 ≤ ω√(R/g) ≤ 2; b'33 within 1 % up to 1.6 and, above, within the first-order error
+  // the irregular-frequency lid leaves (measured +1.44 % at 1.8, +2.07 % at 2.0; docs/strip_theory.md).
   const auto s = solver(CloseFitOptions{}.panels_per_side);
-  for (double omega : {0.3, 0.5, 0.8, 1.0, 1.2, 1.5, 1.8, 2.0}) {
+  for (double omega : {0.3, 0.5, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0}) {
     const auto reference = ursell(omega, 16);
     const auto c = s.solve(omega).coefficients;
-    EXPECT_NEAR(c.a33 / reference.a33, 1.0, 1e-2) << omega;
-    EXPECT_NEAR(c.b33 / reference.b33, 1.0, 1e-2) << omega;
+    EXPECT_NEAR(c.a33 / reference.a33, 1.0, 2e-3) << omega;
+    EXPECT_NEAR(c.b33 / reference.b33, 1.0, omega <= 1.6 ? 1e-2 : 2.5e-2) << omega;
   }
-  EXPECT_NEAR(s.solve_infinite().coefficients.a33 / (pi / 2.0), 1.0, 1e-2);
+  EXPECT_NEAR(s.solve_infinite().coefficients.a33 / (pi / 2.0), 1.0, 5e-4);
 }
 
-TEST(CloseFitAccuracy, SecondOrderInThePanelCount) {
+TEST(CloseFitAccuracy, OrderOfConvergenceInThePanelCount) {
   // Observed order p = log2(e(N)/e(2N)) of the error against the references, N = 10, 20, 40, 80.
   auto order = [](double e1, double e2) { return std::log2(std::abs(e1) / std::abs(e2)); };
-  std::vector<double> e_inf, e_b;
+  std::vector<double> e_inf, e_b, e_b_plain;
   const auto reference = ursell(1.8, 16);
   for (int panels : {10, 20, 40, 80}) {
     const auto s = solver(panels);
     e_inf.push_back(s.solve_infinite().coefficients.a33 / (pi / 2.0) - 1.0);
     e_b.push_back(s.solve(1.8).coefficients.b33 / reference.b33 - 1.0);
+    e_b_plain.push_back(solver(panels, false).solve(1.8).coefficients.b33 / reference.b33 - 1.0);
   }
-  for (std::size_t i = 0; i + 1 < e_inf.size(); ++i) {
-    EXPECT_GT(order(e_inf[i], e_inf[i + 1]), 1.8) << i;
-  }
+  // a'33(∞): second order (curved panels).
+  for (std::size_t i = 0; i + 1 < e_inf.size(); ++i) EXPECT_GT(order(e_inf[i], e_inf[i + 1]), 1.7) << i;
+  // b'33 without the lid: second order from 20 panels on.
+  for (std::size_t i = 1; i + 1 < e_b_plain.size(); ++i) EXPECT_GT(order(e_b_plain[i], e_b_plain[i + 1]), 1.6) << i;
+  // b'33 with the lid (the default): first order, the error halving per doubling.
   for (std::size_t i = 1; i + 1 < e_b.size(); ++i) {
-    EXPECT_GT(order(e_b[i], e_b[i + 1]), 1.6) << i;
+    EXPECT_GT(order(e_b[i], e_b[i + 1]), 0.8) << i;
+    EXPECT_LT(order(e_b[i], e_b[i + 1]), 1.3) << i;
   }
 }

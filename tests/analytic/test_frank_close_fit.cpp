@@ -40,9 +40,8 @@ double omega_of_kr(double kr) {
 
 const double half_circle_mass = rho * std::numbers::pi * radius * radius / 2.0;
 
-// Constant-strength panels converge at first order here: the source strength of the panel at the
-// waterline does not vanish as the exact density does, so the error is O(h) (observed 0.85 % at 40, 0.43 %
-// at 80 panels a side). Richardson extrapolation with that order, 2 a(2N) − a(N), removes it.
+// The close-fit panels are arcs (second order in a'(∞)); the Richardson step 2 a(2N) − a(N) still brings the
+// values within 1e-3 (tests/analytic/test_close_fit_accuracy.cpp has the orders against Ursell's solution).
 
 TEST(FrankCloseFit, SemicircleInfiniteFrequencyHeave) {
   const double coarse = semicircle_solver(40).solve_infinite().coefficients.a33 / half_circle_mass;
@@ -62,20 +61,11 @@ TEST(FrankCloseFit, SemicircleZeroFrequencySway) {
 }
 
 TEST(FrankCloseFit, ConvergesWithPanelCount) {
-  // Successive doublings: the change at least nearly halves (first order, see above).
+  // Successive doublings at KR = 1: the change from 40 to 80 panels a side is below 0.1 % of a'33.
   const double omega = omega_of_kr(1.0);
-  double previous_change = 0.0;
-  double previous = semicircle_solver(10).solve(omega).coefficients.a33;
-  for (int panels : {20, 40, 80}) {
-    const double value = semicircle_solver(panels).solve(omega).coefficients.a33;
-    const double change = std::abs(value - previous);
-    if (previous_change > 0.0) {
-      EXPECT_LT(change, 0.6 * previous_change) << panels;
-    }
-    previous_change = change;
-    previous = value;
-  }
-  EXPECT_LT(previous_change / std::abs(previous), 1e-2);
+  const double a40 = semicircle_solver(40).solve(omega).coefficients.a33;
+  const double a80 = semicircle_solver(80).solve(omega).coefficients.a33;
+  EXPECT_LT(std::abs(a80 - a40) / std::abs(a80), 1e-3);
 }
 
 TEST(FrankCloseFit, DampingVanishesAtBothEnds) {

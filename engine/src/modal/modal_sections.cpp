@@ -330,6 +330,8 @@ std::vector<StationKernels> ModalSections::kernels(double dt) const {
   options.dt = dt;
   options.tmax = options_.kernel_tmax * std::min(1.0, std::sqrt(vessel_.hull.length / 100.0));
   options.gate_rms = options_.kernel_gate_rms;
+  // The station kernels are checked with what the modal convolution (trapezoidal taps) applies.
+  options.rebuild = kernels::CheckRebuild::trapezoidal;
   // A coarser tail quadrature than the kernel code's default (ratio 1.005 down to 1e-10): the tail of 2D
   // damping is smooth, and the default costs ~0.1 s per entry; the check below still gates every kernel.
   options.tail_ratio = 1.02;

@@ -44,8 +44,15 @@ enum class AddedMassChoice {
   ogilvie_fit,   ///< always the least-squares Ogilvie fit over the band (needs a(ω))
 };
 
+/// How the check rebuilds a(ω), b(ω) from the samples.
+enum class CheckRebuild {
+  filon,        ///< Filon in t with K̇ piecewise linear between samples (rebuild_coefficients)
+  trapezoidal,  ///< what the trapezoidal convolution of the samples applies (discrete_coefficients)
+};
+
 /// Settings of the kernel computation and of its check.
 struct RetardationOptions {
+  CheckRebuild rebuild = CheckRebuild::filon;              ///< how the check rebuilds a, b
   AddedMassChoice a_inf = AddedMassChoice::given_or_fit;  ///< where A∞ comes from
   double dt = 0.05;                                       ///< kernel sampling step [s]
   double tmax = 40.0;                                     ///< last kernel time [s]
@@ -73,8 +80,8 @@ struct RebuiltCoefficients {
 struct KernelCheck {
   double band_min = 0;          ///< lower end of the band carrying `band_fraction` of the damping [rad/s]
   double band_max = 0;          ///< upper end [rad/s]
-  double rms_rel_error_b = 0;   ///< √(Σ(b_rebuilt − b)² / Σ b²) over the table nodes in the band, b_rebuilt
-                                ///< the damping the convolution of the samples applies (discrete_coefficients)
+  double rms_rel_error_b = 0;   ///< √(Σ(b_rebuilt − b)² / Σ b²) over the table nodes in the band (rebuild:
+                                ///< RetardationOptions::rebuild)
   double max_rel_error_b = 0;   ///< max |b_rebuilt − b| / max |b| in the band
   double rms_rel_error_a = 0;   ///< √(Σ(a_rebuilt − a)² / Σ a²) in the band (NaN without a)
   double max_rel_error_a = 0;   ///< max |a_rebuilt − a| / max |a| in the band (NaN without a)
