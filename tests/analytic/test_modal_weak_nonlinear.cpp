@@ -9,6 +9,8 @@
 // linear model carries through −ρg∫(ζ0 + s y) n dl on the mean contour.
 #include <gtest/gtest.h>
 
+#include <span>
+
 #include <Eigen/Dense>
 
 #include <cmath>
@@ -42,7 +44,9 @@ TEST(ModalWeakNonlinearity, SmallBeamAndObliqueWavesApproachTheTwin) {
       const auto result = sim.run_regular(amplitude, omega, beta, settings, outputs, *workspace);
       ASSERT_EQ(result.status, engine::RunStatus::completed) << result.reason;
       for (std::size_t o = 0; o < outputs.size(); ++o) {
-        auto reference = sim.transfer_function(outputs[o], omega, beta) * amplitude;
+        // The twin on the kernels' frequency grid (transfer_functions): the same interpolated a', b' and
+        // radiation potentials as the time-domain model's memory kernels, so the difference is the nonlinearity.
+        auto reference = sim.transfer_functions(std::span(&outputs[o], 1), omega, beta)[0] * amplitude;
         // The nonlinear model reports the loads in body axes (docs/time_domain.md "Sectional loads"),
         // M_b = Rᵀ M, so at roll φ its horizontal bending moment carries −φ M_y of the still-water vertical
         // moment, a first-order term the linear model (in the mean axes) leaves out: added to the reference.
