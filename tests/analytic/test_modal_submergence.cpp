@@ -110,13 +110,15 @@ TEST(ModalSubmergence, VanishesInTheLinearLimit) {
       }
       ++compared;
     }
-    // The sway and heave mean norms are the Gram diagonal of the modal sections (close-fit panels on the same
-    // contour, N2, N3 constant per panel). Its roll entry takes N4² at the panel midpoints, which misses
+    // The sway and heave mean norms are the Gram diagonal of the modal sections (close-fit panels through the
+    // same contour points, N2, N3 constant per panel). The close-fit panels are circular arcs through those
+    // points, graded at the waterline (docs/strip_theory.md), where the norms here integrate the straight
+    // polygon: the two differ at second order in the panel length (measured ≤ 2e-4 on this hull), so 1e-3. Its roll entry takes N4² at the panel midpoints, which misses
     // L (Δ N4)²/12 per panel — the whole norm of a near-circular section, where N4 changes sign on every
     // panel — so it is not compared.
     const Eigen::Matrix3d gram = sections.stations()[k].gram_inv.inverse();
-    EXPECT_NEAR(norms.mean()[0], gram(0, 0), 1e-9 * gram(0, 0)) << k;
-    EXPECT_NEAR(norms.mean()[1], gram(1, 1), 1e-9 * gram(1, 1)) << k;
+    EXPECT_NEAR(norms.mean()[0], gram(0, 0), 1e-3 * gram(0, 0)) << k;
+    EXPECT_NEAR(norms.mean()[1], gram(1, 1), 1e-3 * gram(1, 1)) << k;
   }
   EXPECT_GT(compared, 20);
 }
