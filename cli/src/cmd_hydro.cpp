@@ -54,15 +54,25 @@ void write_rao(const engine::StripModel& model, const std::vector<double>& omega
   ctx.out << rao_csv(model, omega, beta, speed);
 }
 
+// The (i, j) pairs STF couples for a port-starboard symmetric hull (1-based), the columns of both models' tables.
+const std::vector<std::pair<int, int>>& coupled_pairs() {
+  static const std::vector<std::pair<int, int>> pairs{{1, 1}, {2, 2}, {2, 4}, {2, 6}, {3, 3}, {3, 5}, {4, 2},
+                                                      {4, 4}, {4, 6}, {5, 3}, {5, 5}, {6, 2}, {6, 4}, {6, 6}};
+  return pairs;
+}
+
+// The header row of the coefficients CSV: omega_e, then A_ij, B_ij per coupled pair.
+std::string coefficients_header() {
+  std::string text = "omega_e";
+  for (const auto& [i, j] : coupled_pairs())
+    text += ",A" + std::to_string(i) + std::to_string(j) + ",B" + std::to_string(i) + std::to_string(j);
+  return text + "\n";
+}
+
 void write_coefficients(const engine::StripModel& model, const std::vector<double>& omega_e, double speed,
                         Context& ctx) {
-  // The pairs STF couples for a port-starboard symmetric hull (DESIGN §6).
-  const std::vector<std::pair<int, int>> pairs{{1, 1}, {2, 2}, {2, 4}, {2, 6}, {3, 3}, {3, 5}, {4, 2},
-                                               {4, 4}, {4, 6}, {5, 3}, {5, 5}, {6, 2}, {6, 4}, {6, 6}};
-  std::string text = "omega_e";
-  for (const auto& [i, j] : pairs)
-    text += ",A" + std::to_string(i) + std::to_string(j) + ",B" + std::to_string(i) + std::to_string(j);
-  text += "\n";
+  const auto& pairs = coupled_pairs();
+  std::string text = coefficients_header();
   for (double we : omega_e) {
     const auto c = model.coefficients(we, speed);
     text += shortest(we);
@@ -104,12 +114,8 @@ void write_loads(const engine::StripModel& model, const engine::Vessel& vessel, 
 // The modal twin's added mass and damping per encounter frequency (the stf columns).
 std::string modal_coefficients_csv(const engine::ModalSections& model, const std::vector<double>& omega_e,
                                    double speed) {
-  const std::vector<std::pair<int, int>> pairs{{1, 1}, {2, 2}, {2, 4}, {2, 6}, {3, 3}, {3, 5}, {4, 2},
-                                               {4, 4}, {4, 6}, {5, 3}, {5, 5}, {6, 2}, {6, 4}, {6, 6}};
-  std::string text = "omega_e";
-  for (const auto& [i, j] : pairs)
-    text += ",A" + std::to_string(i) + std::to_string(j) + ",B" + std::to_string(i) + std::to_string(j);
-  text += "\n";
+  const auto& pairs = coupled_pairs();
+  std::string text = coefficients_header();
   for (double we : omega_e) {
     // A and B do not depend on the wave: a beam-sea wave at U = 0 has ω = ω_e; with speed, the wave
     // frequency of a beam sea still gives ω_e = ω.
